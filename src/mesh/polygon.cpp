@@ -76,4 +76,16 @@ std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<Vec3>& pos
   return out;
 }
 
+std::vector<std::array<int, 3>> add_polygon_faces(Mesh& mesh, const std::vector<int>& corners, int polygon,
+                                                  int material) {
+  std::vector<std::array<int, 3>> triangles = triangulate_polygon(mesh.positions, corners);
+  for (const auto& t : triangles) {
+    mesh.face_id.push_back(mesh.num_faces());
+    mesh.faces.push_back({corners[t[0]], corners[t[1]], corners[t[2]]});
+    mesh.face_polygon.push_back(polygon);
+    mesh.face_material.push_back(material);
+  }
+  return triangles;
+}
+
 }  // namespace flowfold::io

@@ -12,4 +12,10 @@ namespace flowfold::io {
 /// self-intersecting or non-finite polygons). Deterministic.
 std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<Vec3>& positions, const std::vector<int>& corners);
 
+/// Triangulates the polygon `corners` and appends its triangles to `mesh` (faces, face_id, face_polygon =
+/// `polygon`, face_material = `material`). Returns the triangles as positions into `corners`, so that the
+/// caller can add its per-corner data (UVs) in the same order.
+std::vector<std::array<int, 3>> add_polygon_faces(Mesh& mesh, const std::vector<int>& corners, int polygon,
+                                                  int material);
+
 }  // namespace flowfold::io

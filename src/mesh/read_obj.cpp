@@ -189,11 +189,7 @@ ReadResult read_obj(std::string_view text, const ReadContext& context) {
         mesh.corner_uv.resize(mesh.faces.size(), {Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(),
                                                   Eigen::Vector2f::Zero()});
       }
-      for (const auto& t : triangulate_polygon(mesh.positions, corners)) {
-        mesh.face_id.push_back(mesh.num_faces());
-        mesh.faces.push_back({corners[t[0]], corners[t[1]], corners[t[2]]});
-        mesh.face_polygon.push_back(polygon);
-        mesh.face_material.push_back(s.current_material);
+      for (const auto& t : add_polygon_faces(mesh, corners, polygon, s.current_material)) {
         if (s.any_uv) {
           std::array<Eigen::Vector2f, 3> uv;
           for (int k = 0; k < 3; ++k)

@@ -111,12 +111,7 @@ ReadResult read_off(std::string_view text, const ReadContext& context) {
       result.warnings.push_back("OFF polygon " + std::to_string(f) + " with fewer than 3 corners skipped");
       continue;
     }
-    for (const auto& t : triangulate_polygon(mesh.positions, corners)) {
-      mesh.face_id.push_back(mesh.num_faces());
-      mesh.faces.push_back({corners[t[0]], corners[t[1]], corners[t[2]]});
-      mesh.face_polygon.push_back(static_cast<int>(f));
-      mesh.face_material.push_back(-1);
-    }
+    add_polygon_faces(mesh, corners, static_cast<int>(f), -1);
   }
   if (mesh.faces.empty() && nv == 0) throw InputError(context.path, "OFF file with no vertices and no faces");
   if (result.warnings.size() > 5) {

@@ -270,11 +270,7 @@ ReadResult read_ply(std::string_view bytes, const ReadContext& context) {
           mesh.corner_uv.resize(mesh.faces.size(), {Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(),
                                                     Eigen::Vector2f::Zero()});
         }
-        for (const auto& t : triangulate_polygon(mesh.positions, corners)) {
-          mesh.face_id.push_back(mesh.num_faces());
-          mesh.faces.push_back({corners[t[0]], corners[t[1]], corners[t[2]]});
-          mesh.face_polygon.push_back(polygon);
-          mesh.face_material.push_back(texture_files.empty() ? -1 : 0);
+        for (const auto& t : add_polygon_faces(mesh, corners, polygon, texture_files.empty() ? -1 : 0)) {
           if (face_uv || uv_mode_vertex) {
             std::array<Eigen::Vector2f, 3> uv3;
             for (int c = 0; c < 3; ++c) {
