@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -89,27 +90,46 @@ std::string BenchRow::key() const {
   return model + "|" + std::to_string(resolution) + "|" + method + "|" + std::to_string(seed);
 }
 
+namespace {
+
+// Every field of a row with its column name, in column order: the one list that the JSON writer, the JSON
+// reader, the CSV header and the CSV writer all walk, so the formats cannot drift apart.
+template <class Row, class Visit>
+void for_each_field(Row& r, Visit&& visit) {
+  visit("run", r.run);
+  visit("model", r.model);
+  visit("resolution", r.resolution);
+  visit("faces", r.faces);
+  visit("method", r.method);
+  visit("seed", r.seed);
+  visit("outcome", r.outcome);
+  visit("seconds", r.seconds);
+  visit("iterations", r.iterations);
+  visit("accumulated_overlaps", r.accumulated_overlaps);
+  visit("coverage", r.coverage);
+  visit("aspect_ratio", r.aspect_ratio);
+  visit("branching", r.branching);
+  visit("height", r.height);
+  visit("hausdorff", r.hausdorff);
+  visit("step", r.step);
+  visit("steps", r.steps);
+  visit("reason", r.reason);
+}
+
+template <class T>
+constexpr bool is_outcome = std::is_same_v<std::remove_cvref_t<T>, Outcome>;
+
+}  // namespace
+
 std::string to_json_line(const BenchRow& r) {
   // Field order fixed by ordered_json so identical rows are identical bytes.
   nlohmann::ordered_json j;
-  j["run"] = r.run;
-  j["model"] = r.model;
-  j["resolution"] = r.resolution;
-  j["faces"] = r.faces;
-  j["method"] = r.method;
-  j["seed"] = r.seed;
-  j["outcome"] = outcome_name(r.outcome);
-  j["seconds"] = r.seconds;
-  j["iterations"] = r.iterations;
-  j["accumulated_overlaps"] = r.accumulated_overlaps;
-  j["coverage"] = r.coverage;
-  j["aspect_ratio"] = r.aspect_ratio;
-  j["branching"] = r.branching;
-  j["height"] = r.height;
-  j["hausdorff"] = r.hausdorff;
-  j["step"] = r.step;
-  j["steps"] = r.steps;
-  j["reason"] = one_line(r.reason);
+  for_each_field(r, [&](const char* name, const auto& value) {
+    using T = std::remove_cvref_t<decltype(value)>;
+    if constexpr (is_outcome<T>) j[name] = outcome_name(value);
+    else if constexpr (std::is_same_v<T, std::string>) j[name] = one_line(value);
+    else j[name] = value;
+  });
   return j.dump();
 }
 
@@ -123,24 +143,11 @@ BenchRow from_json_line(const std::string& line) {
   if (!j.is_object()) throw InputError("", "results line is not a JSON object");
   BenchRow r;
   try {
-    r.run = get<long>(j, "run");
-    r.model = get<std::string>(j, "model");
-    r.resolution = get<int>(j, "resolution");
-    r.faces = get<int>(j, "faces");
-    r.method = get<std::string>(j, "method");
-    r.seed = get<std::uint64_t>(j, "seed");
-    r.outcome = outcome_from_name(get<std::string>(j, "outcome"));
-    r.seconds = get<double>(j, "seconds");
-    r.iterations = get<long>(j, "iterations");
-    r.accumulated_overlaps = get<long>(j, "accumulated_overlaps");
-    r.coverage = get<double>(j, "coverage");
-    r.aspect_ratio = get<double>(j, "aspect_ratio");
-    r.branching = get<double>(j, "branching");
-    r.height = get<int>(j, "height");
-    r.hausdorff = get<double>(j, "hausdorff");
-    r.step = get<int>(j, "step");
-    r.steps = get<int>(j, "steps");
-    r.reason = get<std::string>(j, "reason");
+    for_each_field(r, [&](const char* name, auto& value) {
+      using T = std::remove_cvref_t<decltype(value)>;
+      if constexpr (is_outcome<T>) value = outcome_from_name(get<std::string>(j, name));
+      else value = get<T>(j, name);
+    });
   } catch (const json::exception& e) {
     throw InputError("", std::string("results row has a field of the wrong type: ") + e.what());
   }
@@ -148,17 +155,28 @@ BenchRow from_json_line(const std::string& line) {
 }
 
 std::string csv_header() {
-  return "run,model,resolution,faces,method,seed,outcome,seconds,iterations,accumulated_overlaps,coverage,"
-         "aspect_ratio,branching,height,hausdorff,step,steps,reason\n";
+  std::string header;
+  BenchRow names;
+  for_each_field(names, [&](const char* name, const auto&) {
+    if (!header.empty()) header += ',';
+    header += name;
+  });
+  return header + "\n";
 }
 
 std::string to_csv_line(const BenchRow& r) {
   std::ostringstream s;
-  s << r.run << ',' << csv_field(r.model) << ',' << r.resolution << ',' << r.faces << ',' << csv_field(r.method) << ','
-    << r.seed << ',' << outcome_name(r.outcome) << ',' << number(r.seconds) << ',' << r.iterations << ','
-    << r.accumulated_overlaps << ',' << number(r.coverage) << ',' << number(r.aspect_ratio) << ','
-    << number(r.branching) << ',' << r.height << ',' << number(r.hausdorff) << ',' << r.step << ',' << r.steps << ','
-    << csv_field(r.reason) << '\n';
+  bool first = true;
+  for_each_field(r, [&](const char*, const auto& value) {
+    using T = std::remove_cvref_t<decltype(value)>;
+    if (!first) s << ',';
+    first = false;
+    if constexpr (is_outcome<T>) s << outcome_name(value);
+    else if constexpr (std::is_same_v<T, std::string>) s << csv_field(value);
+    else if constexpr (std::is_floating_point_v<T>) s << number(value);
+    else s << value;
+  });
+  s << '\n';
   return s.str();
 }
 
