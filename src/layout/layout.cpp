@@ -9,6 +9,7 @@
 #include "layout/folds.h"
 #include "layout/geometry2d.h"
 #include "layout/labels.h"
+#include "layout/split.h"
 #include "layout/tabs.h"
 #include "mesh/topology.h"
 
@@ -49,6 +50,14 @@ struct Local {
   std::vector<Label> labels;
   double w = 0, h = 0;
 };
+
+/// The factor by which `l` must shrink to fit `area` turned the better way (>= 1: it fits).
+double fit_ratio(const Rect& area, const Local& l) {
+  auto ratio = [&](double w, double h) {
+    return std::min(w > 0 ? area.width() / w : INFINITY, h > 0 ? area.height() / h : INFINITY);
+  };
+  return std::max(ratio(l.w, l.h), ratio(l.h, l.w));
+}
 
 struct CutPair {
   int id = 0;
@@ -115,13 +124,16 @@ std::optional<LabelDraft> fit_label(const std::string& text, const Vec2& base, c
 
 class Layouter {
  public:
-  Layouter(const Mesh& mesh, const Net& net, const LayoutOptions& opt) : mesh_(mesh), net_(net), opt_(opt) {}
+  Layouter(const Mesh& mesh, const Net& net, const LayoutOptions& opt) : mesh_(mesh), input_(net), net_(&net), opt_(opt) {}
   Sheets run();
 
  private:
   void validate() const;
   void setup_pages();
+  void prepare_net();
   void number_cut_pairs();
+  double requested_scale() const;
+  std::vector<Local> build_locals(double& scale);
   double fit_scale() const;
   std::vector<Draft> build_drafts(double scale_mm);
   Local orient(const Draft& d) const;
@@ -132,7 +144,9 @@ class Layouter {
   Page new_page() const;
 
   const Mesh& mesh_;
-  const Net& net_;
+  const Net& input_;
+  const Net* net_;       // the input, or its split when `--oversize split` cut pieces apart
+  SplitResult split_;
   const LayoutOptions& opt_;
   Sheets sheets_;
   std::vector<Vec3> positions_;
@@ -159,16 +173,14 @@ void Layouter::validate() const {
   if (!(opt_.tile_overlap >= 0 && opt_.tile_overlap <= 50)) throw UsageError("tile overlap must be in [0, 50] mm");
   if (opt_.size_mode != SizeMode::Fit && !(opt_.size > 0 && std::isfinite(opt_.size) && opt_.size < 1e9))
     throw UsageError("the model size or scale must be a positive number");
-  if (opt_.oversize == Oversize::Split)
-    throw UsageError("--oversize split is not supported yet; use --oversize tile or --oversize shrink");
   const int nf = mesh_.num_faces();
-  if (net_.num_faces() != nf || static_cast<int>(net_.corners.size()) != nf)
+  if (net_->num_faces() != nf || static_cast<int>(net_->corners.size()) != nf)
     throw TopologyError(mesh_.source_path, "the net does not match the mesh (face counts differ)");
   if (nf == 0) throw TopologyError(mesh_.source_path, "nothing to lay out: the net has no faces");
-  if (!net_.positions.empty() && net_.positions.size() != mesh_.positions.size())
+  if (!net_->positions.empty() && net_->positions.size() != mesh_.positions.size())
     throw TopologyError(mesh_.source_path, "the net does not match the mesh (vertex counts differ)");
-  if (!(net_.scale > 0 && std::isfinite(net_.scale))) throw TopologyError(mesh_.source_path, "the net has no scale");
-  for (const auto& c : net_.corners)
+  if (!(net_->scale > 0 && std::isfinite(net_->scale))) throw TopologyError(mesh_.source_path, "the net has no scale");
+  for (const auto& c : net_->corners)
     for (const Vec2& p : c)
       if (!p.allFinite()) throw TopologyError(mesh_.source_path, "the net has a non-finite corner");
 }
@@ -193,8 +205,9 @@ void Layouter::setup_pages() {
 }
 
 void Layouter::number_cut_pairs() {
+  pairs_.clear();
   edge_id_.assign(topo_.edges.size(), 0);
-  for (const NetPiece& piece : net_.pieces)
+  for (const NetPiece& piece : net_->pieces)
     for (int f : piece.faces)
       for (int k = 0; k < 3; ++k) {
         const int e = topo_.face_edge[f][k];
@@ -211,15 +224,15 @@ void Layouter::number_cut_pairs() {
 }
 
 double Layouter::fit_scale() const {
-  const double inv = 1.0 / net_.scale;  // net units → model units
+  const double inv = 1.0 / net_->scale;  // net units → model units
   const double pad = opt_.tabs == TabMode::None ? 0.5 : opt_.tab_width + 0.5;
   const double aw = area_first_.width() - 2 * pad, ah = area_first_.height() - 2 * pad;
   if (aw <= 1 || ah <= 1) throw UsageError("--tab-width " + format_number(opt_.tab_width, 1) + " mm leaves no room on the page");
   double scale = INFINITY;
-  for (const NetPiece& piece : net_.pieces) {
+  for (const NetPiece& piece : net_->pieces) {
     std::vector<Vec2> pts;
     for (int f : piece.faces)
-      for (const Vec2& c : net_.corners[f]) pts.push_back(c * inv);
+      for (const Vec2& c : net_->corners[f]) pts.push_back(c * inv);
     const OrientedBox box = min_area_box(pts);
     if (box.width <= 0 && box.height <= 0) continue;
     auto fit = [](double avail, double len) { return len > 0 ? avail / len : INFINITY; };
@@ -232,14 +245,14 @@ double Layouter::fit_scale() const {
 }
 
 std::vector<Draft> Layouter::build_drafts(double scale_mm) {
-  const double s = scale_mm / net_.scale;  // mm per net unit
-  const int np = static_cast<int>(net_.pieces.size());
-  auto C = [&](int f, int k) -> Vec2 { return net_.corners[f][k % 3] * s; };
+  const double s = scale_mm / net_->scale;  // mm per net unit
+  const int np = static_cast<int>(net_->pieces.size());
+  auto C = [&](int f, int k) -> Vec2 { return net_->corners[f][k % 3] * s; };
 
   // One grid per piece holding its triangles and the tabs placed on it.
   std::vector<PolygonGrid> grids;
   grids.reserve(np);
-  for (const NetPiece& piece : net_.pieces) {
+  for (const NetPiece& piece : net_->pieces) {
     Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
     double edge_sum = 0;
     for (int f : piece.faces)
@@ -287,6 +300,7 @@ std::vector<Draft> Layouter::build_drafts(double scale_mm) {
     return true;
   };
   std::vector<int> dropped;
+  int shrunk = 0;
   if (opt_.tabs != TabMode::None) {
     const double heights[] = {1.0, 0.7, 0.5, 0.35, 0.25};
     for (const CutPair& pair : pairs_) {
@@ -295,20 +309,26 @@ std::vector<Draft> Layouter::build_drafts(double scale_mm) {
         for (int side = 0; side < 2; ++side) {
           bool ok = false;
           for (double f : heights)
-            if ((ok = try_tab(pair, side, f * opt_.tab_width))) break;
+            if ((ok = try_tab(pair, side, f * opt_.tab_width))) {
+              shrunk += f < 1;
+              break;
+            }
           if (!ok) dropped.push_back(pair.id);
         }
       } else {
         bool ok = false;
         for (double f : heights) {
-          if ((ok = try_tab(pair, pref, f * opt_.tab_width)) || (ok = try_tab(pair, 1 - pref, f * opt_.tab_width)))
+          if ((ok = try_tab(pair, pref, f * opt_.tab_width)) || (ok = try_tab(pair, 1 - pref, f * opt_.tab_width))) {
+            shrunk += f < 1;
             break;
+          }
         }
         if (!ok) dropped.push_back(pair.id);
       }
     }
   }
   sheets_.tabs_dropped = static_cast<int>(dropped.size());
+  sheets_.tabs_shrunk = shrunk;
   if (!dropped.empty()) {
     std::string list;
     for (size_t i = 0; i < dropped.size() && i < 12; ++i) list += (i ? ", " : "") + std::to_string(dropped[i]);
@@ -319,9 +339,9 @@ std::vector<Draft> Layouter::build_drafts(double scale_mm) {
 
   // Per face: the piece label's circle, which edge labels must stay clear of.
   std::vector<Draft> drafts(np);
-  std::vector<double> label_limit(net_.num_faces(), INFINITY);
+  std::vector<double> label_limit(net_->num_faces(), INFINITY);
   for (int p = 0; p < np; ++p) {
-    const NetPiece& piece = net_.pieces[p];
+    const NetPiece& piece = net_->pieces[p];
     Draft& d = drafts[p];
     // Piece label in the face with the largest incircle.
     int best = -1;
@@ -345,7 +365,7 @@ std::vector<Draft> Layouter::build_drafts(double scale_mm) {
 
   for (int p = 0; p < np; ++p) {
     Draft& d = drafts[p];
-    for (int f : net_.pieces[p].faces) {
+    for (int f : net_->pieces[p].faces) {
       d.faces.push_back({C(f, 0), C(f, 1), C(f, 2)});
       d.face_mesh.push_back(f);
       const Vec2 a3 = C(f, 0), b3 = C(f, 1), c3 = C(f, 2);
@@ -356,7 +376,7 @@ std::vector<Draft> Layouter::build_drafts(double scale_mm) {
         const Vec2 a = C(f, k), b = C(f, k + 1);
         switch (edges_.role[e]) {
           case EdgeRole::Hinge: {
-            if (net_.parent[f] != topo_.neighbor[f][k]) break;  // drawn once, from the child's side
+            if (net_->parent[f] != topo_.neighbor[f][k]) break;  // drawn once, from the child's side
             const double deg = std::abs(edges_.bend[e]) * 180 / kPi;
             if (deg < opt_.flat_angle) break;
             d.folds.push_back({{a, b}, edges_.bend[e] > 0 ? FoldKind::Mountain : FoldKind::Valley, deg});
@@ -691,25 +711,21 @@ void Layouter::title_block(Page& page, double scale_mm, int num_pieces) const {
   }
 }
 
-Sheets Layouter::run() {
-  validate();
-  setup_pages();
-  positions_ = net_.positions.empty() ? mesh_.positions : net_.positions;
-  topo_ = build_topology(mesh_.num_vertices(), mesh_.faces);
-  edges_ = classify_net_edges(mesh_, positions_, topo_, net_);
-  piece_of_.assign(net_.num_faces(), -1);
-  for (size_t p = 0; p < net_.pieces.size(); ++p)
-    for (int f : net_.pieces[p].faces) {
-      if (f < 0 || f >= net_.num_faces() || piece_of_[f] != -1)
+void Layouter::prepare_net() {
+  edges_ = classify_net_edges(mesh_, positions_, topo_, *net_);
+  piece_of_.assign(net_->num_faces(), -1);
+  for (size_t p = 0; p < net_->pieces.size(); ++p)
+    for (int f : net_->pieces[p].faces) {
+      if (f < 0 || f >= net_->num_faces() || piece_of_[f] != -1)
         throw TopologyError(mesh_.source_path, "the net's pieces do not cover every face exactly once");
       piece_of_[f] = static_cast<int>(p);
     }
   for (int p : piece_of_)
     if (p < 0) throw TopologyError(mesh_.source_path, "the net's pieces do not cover every face exactly once");
   number_cut_pairs();
-  sheets_.margin = opt_.margin;
-  sheets_.title = opt_.title;
+}
 
+double Layouter::requested_scale() const {
   // Model units → mm.
   const BoundingBox bb = bounding_box(positions_);
   const Vec3 ext = bb.empty() ? Vec3(0, 0, 0) : Vec3(bb.max - bb.min);
@@ -717,16 +733,17 @@ Sheets Layouter::run() {
     if (!(e > 0)) throw UsageError(std::string("the model has no ") + what + " to scale to");
     return opt_.size / e;
   };
-  double scale = 0;
   switch (opt_.size_mode) {
-    case SizeMode::Fit: scale = fit_scale(); break;
-    case SizeMode::Height: scale = per_extent(ext.y(), "height (Y extent)"); break;
-    case SizeMode::Width: scale = per_extent(ext.x(), "width (X extent)"); break;
-    case SizeMode::Longest: scale = per_extent(ext.maxCoeff(), "extent"); break;
-    case SizeMode::Scale: scale = opt_.size; break;
+    case SizeMode::Fit: return fit_scale();
+    case SizeMode::Height: return per_extent(ext.y(), "height (Y extent)");
+    case SizeMode::Width: return per_extent(ext.x(), "width (X extent)");
+    case SizeMode::Longest: return per_extent(ext.maxCoeff(), "extent");
+    case SizeMode::Scale: return opt_.size;
   }
-  const double requested = scale;
+  return opt_.size;
+}
 
+std::vector<Local> Layouter::build_locals(double& scale) {
   // Tabs and labels do not scale with the model, so the fitting scale is found by shrinking until every
   // piece, tabs included, fits (a few rounds).
   std::vector<Local> locals;
@@ -739,25 +756,70 @@ Sheets Layouter::run() {
     if (!must_fit) break;
     const Rect area = opt_.size_mode == SizeMode::Fit ? area_first_ : area_other_;
     double need = 1;  // the factor the worst piece must shrink by
-    for (const Local& l : locals) {
-      auto ratio = [&](double w, double h) {
-        return std::min(w > 0 ? area.width() / w : INFINITY, h > 0 ? area.height() / h : INFINITY);
-      };
-      need = std::min(need, std::max(ratio(l.w, l.h), ratio(l.h, l.w)));
-    }
+    for (const Local& l : locals) need = std::min(need, fit_ratio(area, l));
     if (need >= 1) break;
     if (round >= 40) throw UsageError("the pieces cannot be made to fit the page (tabs too wide for the paper?)");
     scale *= std::min(need, 0.999) * 0.995;
+  }
+  return locals;
+}
+
+Sheets Layouter::run() {
+  validate();
+  setup_pages();
+  positions_ = net_->positions.empty() ? mesh_.positions : net_->positions;
+  topo_ = build_topology(mesh_.num_vertices(), mesh_.faces);
+  sheets_.margin = opt_.margin;
+  sheets_.title = opt_.title;
+  const double requested = requested_scale();
+  double scale = requested;
+  std::vector<Local> locals;
+  if (opt_.oversize == Oversize::Split && opt_.size_mode != SizeMode::Fit) {
+    // Split at the parts' minimal-area boxes with room for tabs around them; tabs and labels can still turn
+    // a part's box (the layout orients pieces with their tabs), so the parts that came out too large are
+    // split again with a tighter target.
+    SplitOptions so;
+    so.scale = scale / input_.scale;
+    so.pad = (opt_.tabs == TabMode::None ? 0 : opt_.tab_width) + 0.5;
+    double target = 1;
+    for (int round = 0;; ++round) {
+      so.width = area_other_.width() * target;
+      so.height = area_other_.height() * target;
+      split_ = split_net(input_, so);
+      net_ = &split_.net;
+      prepare_net();
+      locals = build_locals(scale);
+      double need = 1;
+      for (size_t i = 0; i < locals.size(); ++i)
+        if (net_->pieces[i].faces.size() > 1) need = std::min(need, fit_ratio(area_other_, locals[i]));
+      if (need >= 1 || round >= 8) break;
+      target *= std::min(need, 0.995);
+    }
+    if (split_.cuts > 0) {
+      std::vector<int> parts(input_.pieces.size(), 0);
+      for (int src : split_.source) ++parts[src];
+      int split_pieces = 0;
+      for (int n : parts) split_pieces += n > 1;
+      sheets_.warnings.push_back(std::to_string(split_pieces) + " piece(s) larger than a page split into " +
+                                 std::to_string(split_.cuts + split_pieces) + " parts (" +
+                                 std::to_string(split_.cuts) + " more glued edges)");
+    }
+  } else {
+    prepare_net();
+    locals = build_locals(scale);
   }
   if (opt_.oversize == Oversize::Shrink && opt_.size_mode != SizeMode::Fit && scale < requested * 0.9999)
     sheets_.warnings.push_back("the model was shrunk to " + format_number(100 * scale / requested, 1) +
                                "% of the requested size to fit the page");
   sheets_.scale = scale;
+  sheets_.split_cuts = split_.cuts;
 
   sheets_.pieces.resize(locals.size());
+  std::vector<int> part_count(input_.pieces.size(), 0);
   for (size_t i = 0; i < locals.size(); ++i) {
     sheets_.pieces[i].name = piece_name(static_cast<int>(i));
-    sheets_.pieces[i].net_piece = static_cast<int>(i);
+    sheets_.pieces[i].net_piece = split_.source.empty() ? static_cast<int>(i) : split_.source[i];
+    sheets_.pieces[i].part = part_count[sheets_.pieces[i].net_piece]++;
   }
   place_pieces(locals);
   title_block(sheets_.pages[0], scale, static_cast<int>(locals.size()));

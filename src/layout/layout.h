@@ -43,7 +43,9 @@ struct LayoutOptions {
 
 /// Lays out `net` (the unfolding of `mesh`). Deterministic.
 /// \throw UsageError for impossible options (margin too small or too large for the paper, tab sizes out of
-///        range, `Oversize::Split` which is not supported yet), TopologyError when the net does not match the mesh.
+///        range), TopologyError when the net does not match the mesh.
+/// With `Oversize::Split` and an explicit size, pieces larger than a page are first cut into parts along
+/// their unfold tree (layout/split.h); a single face larger than a page is still tiled.
 Sheets layout_sheets(const Mesh& mesh, const Net& net, const LayoutOptions& options);
 
 }  // namespace flowfold

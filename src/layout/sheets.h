@@ -84,7 +84,8 @@ struct Page {
 /// A piece as laid out: which page(s) it is on and its placement, for reports and tests.
 struct PlacedPiece {
   std::string name;                  ///< "A", "B", ..., "Z", "AA", ...
-  int net_piece = 0;                 ///< index into Net::pieces
+  int net_piece = 0;                 ///< index into Net::pieces of the net given to layout
+  int part = 0;                      ///< which part of that net piece (`--oversize split`), 0 when not split
   std::vector<int> pages;            ///< pages it is drawn on (several when tiled)
   double width = 0, height = 0;      ///< its bounding box on the page (tabs included), mm
 };
@@ -96,6 +97,8 @@ struct Sheets {
   double margin = 10;                ///< mm
   std::string title;                 ///< model name, used for the title block and PDF metadata
   int cut_pairs = 0;                 ///< cut edge pairs, each with one id printed twice
+  int split_cuts = 0;                ///< tree edges cut by `--oversize split` (each is one more cut pair)
+  int tabs_shrunk = 0;               ///< tabs placed lower than the requested tab width to keep clear
   int tabs_dropped = 0;              ///< tabs that could not be placed without overlap (id still printed)
   std::vector<std::string> warnings; ///< for the CLI to print (library code never prints)
 };

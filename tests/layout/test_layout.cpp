@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "layout/labels.h"
 #include "layout/layout.h"
+#include "layout/split.h"
 #include "layout/layout_test_nets.h"
 
 using namespace flowfold;
@@ -226,7 +227,7 @@ TEST_CASE("default scale fits the net on one page; many pieces pack onto few pag
   }
 }
 
-TEST_CASE("oversize: tile over several pages with crop marks, shrink warns, split is a usage error") {
+TEST_CASE("oversize: tile over several pages with crop marks, shrink warns") {
   const Mesh m = make_cube(1.0);
   const Net net = tabu_net(m);
   LayoutOptions o;
@@ -255,9 +256,116 @@ TEST_CASE("oversize: tile over several pages with crop marks, shrink warns, spli
   CHECK(shrunk.scale < 150);
   CHECK_FALSE(shrunk.warnings.empty());
   check_sheets_valid(shrunk);
+}
 
+TEST_CASE("oversize split: parts fit the page at the requested scale, every face once, lengths kept; vs tile, shrink") {
+  const Mesh m = make_ellipsoid(2, 1.0, 1.6, 0.8);
+  const Net net = tabu_net(m);
+  REQUIRE(net.overlaps == 0);
+  REQUIRE(net.pieces.size() == 1);
+  LayoutOptions o;
+  o.size_mode = SizeMode::Height;
+  o.size = 250;  // mm: the one-piece net is several pages wide
   o.oversize = Oversize::Split;
-  CHECK_THROWS_AS(layout_sheets(m, net, o), UsageError);
+  const Sheets split = layout_sheets(m, net, o);
+  o.oversize = Oversize::Tile;
+  const Sheets tiled = layout_sheets(m, net, o);
+  o.oversize = Oversize::Shrink;
+  const Sheets shrunk = layout_sheets(m, net, o);
+
+  // The same requested scale for split and tile; shrink goes below it and keeps one piece.
+  CHECK(split.scale == doctest::Approx(tiled.scale));
+  CHECK(shrunk.scale < split.scale * 0.9);
+  CHECK(shrunk.pieces.size() == 1);
+  bool any_tile = false;
+  for (const Page& p : tiled.pages) any_tile |= p.tiled;
+  CHECK(any_tile);
+
+  REQUIRE(split.pieces.size() > 1);
+  CHECK(split.split_cuts == static_cast<int>(split.pieces.size()) - 1);
+  CHECK(split.cut_pairs == tiled.cut_pairs + split.split_cuts);  // each cut tree edge is one more pair
+  CHECK_FALSE(split.warnings.empty());
+  // Ids twice, no overlaps, ink inside the margins, no tiles: every part fits a page at the requested scale.
+  check_sheets_valid(split);
+  for (size_t i = 0; i < split.pieces.size(); ++i) {
+    const PlacedPiece& pp = split.pieces[i];
+    CHECK(pp.net_piece == 0);
+    CHECK(pp.part == static_cast<int>(i));
+    REQUIRE(pp.pages.size() == 1);
+    const Rect& c = split.pages[pp.pages[0]].content;
+    CHECK(std::max(pp.width, pp.height) <= std::max(c.width(), c.height()) + 1e-9);
+    CHECK(std::min(pp.width, pp.height) <= std::min(c.width(), c.height()) + 1e-9);
+  }
+  // Every face exactly once, each triangle's sides = its 3D sides × the scale.
+  std::vector<int> seen(m.num_faces(), 0);
+  std::set<int> pieces_drawn;
+  for (const Page& page : split.pages)
+    for (size_t k = 0; k < page.faces.size(); ++k) {
+      const int f = page.face_mesh[k];
+      ++seen[f];
+      pieces_drawn.insert(page.face_piece[k]);
+      for (int a = 0; a < 3; ++a) {
+        const double l3 = (m.corner(f, (a + 1) % 3) - m.corner(f, a)).norm();
+        CHECK((page.faces[k][(a + 1) % 3] - page.faces[k][a]).norm() == doctest::Approx(l3 * split.scale).epsilon(1e-9));
+      }
+    }
+  for (int f = 0; f < m.num_faces(); ++f) CHECK(seen[f] == 1);
+  CHECK(pieces_drawn.size() == split.pieces.size());
+  // Piece labels: one per part.
+  int piece_labels = 0;
+  for (const Page& page : split.pages)
+    for (const Label& l : page.labels) piece_labels += l.kind == LabelKind::Piece;
+  CHECK(piece_labels == static_cast<int>(split.pieces.size()));
+  // A net that fits is left whole.
+  o.oversize = Oversize::Split;
+  o.size = 60;
+  const Sheets small = layout_sheets(m, net, o);
+  CHECK(small.pieces.size() == 1);
+  CHECK(small.split_cuts == 0);
+}
+
+TEST_CASE("split_net: parts are subtrees that fit, every face once, corners untouched; all strategies") {
+  const Mesh m = make_ellipsoid(2, 1.0, 1.6, 0.8);
+  const Net net = tabu_net(m);
+  REQUIRE(net.overlaps == 0);
+  for (SplitStrategy strategy : {SplitStrategy::BottomUp, SplitStrategy::BottomUpLargestFirst, SplitStrategy::BfsChunks}) {
+    SplitOptions so;
+    so.width = 120, so.height = 80, so.scale = 60 / net.scale, so.pad = 3, so.strategy = strategy;
+    const SplitResult r = split_net(net, so);
+    CHECK(r.too_large == 0);
+    REQUIRE(r.net.pieces.size() > 1);
+    CHECK(r.cuts == static_cast<int>(r.net.pieces.size()) - 1);
+    REQUIRE(r.source.size() == r.net.pieces.size());
+    std::vector<int> part(m.num_faces(), -1);
+    for (size_t p = 0; p < r.net.pieces.size(); ++p) {
+      const NetPiece& piece = r.net.pieces[p];
+      CHECK(r.source[p] == 0);
+      CHECK(r.net.parent[piece.root] == -1);
+      REQUIRE_FALSE(piece.faces.empty());
+      CHECK(piece.faces[0] == piece.root);
+      std::vector<Vec2> pts;
+      for (int f : piece.faces) {
+        CHECK(part[f] == -1);
+        part[f] = static_cast<int>(p);
+        for (const Vec2& c : r.net.corners[f]) pts.push_back(c * so.scale);
+        // Parents come first and stay in the part; a kept hinge is one of the input's.
+        if (f != piece.root) {
+          CHECK(r.net.parent[f] == net.parent[f]);
+          CHECK(part[r.net.parent[f]] == static_cast<int>(p));
+        }
+      }
+      CHECK(fits_area(pts, so.width, so.height, so.pad));
+    }
+    for (int f = 0; f < m.num_faces(); ++f) {
+      CHECK(part[f] >= 0);
+      CHECK(r.net.corners[f] == net.corners[f]);
+      // Every hinge cut is an input hinge: the new roots are exactly the faces whose parent differs.
+      if (r.net.parent[f] != net.parent[f]) CHECK(r.net.parent[f] == -1);
+    }
+    int new_roots = 0;
+    for (int f = 0; f < m.num_faces(); ++f) new_roots += r.net.parent[f] != net.parent[f];
+    CHECK(new_roots == r.cuts);
+  }
 }
 
 TEST_CASE("bad options and mismatched nets are typed errors") {

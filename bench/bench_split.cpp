@@ -1,0 +1,108 @@
+// `--oversize split` and glue tab counts on a real model (a program, not a timed test).
+//   bench_split MODEL [--tabu S] [--height MM]... [--paper NAME]
+// Unfolds MODEL with Tabu (S seconds at most, default 30), then prints
+//   - at fit-to-page: pages, tabs kept at full height / shrunk / dropped;
+//   - per --height (default 200): the parts each split strategy makes (bottom-up smallest-first, bottom-up
+//     largest-first, BFS chunks) and the lower bound ceil(area / page area), then the layout with
+//     --oversize split, tile and shrink: pages, pieces, tabs kept / shrunk / dropped, seconds.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "layout/layout.h"
+#include "layout/split.h"
+#include "mesh/topology.h"
+#include "mesh/validate.h"
+#include "unfold/tabu.h"
+
+using namespace flowfold;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void report(const char* what, const Mesh& mesh, const Net& net, const LayoutOptions& o) {
+  const double t0 = now();
+  const Sheets s = layout_sheets(mesh, net, o);
+  const double t1 = now();
+  int tiled = 0;
+  for (const Page& p : s.pages) tiled += p.tiled;
+  const int tabs = s.cut_pairs - s.tabs_dropped;  // --tabs one: one tab per pair unless dropped
+  std::printf("  %-8s pages %3zu (tiled %3d)  pieces %4zu  scale %8.3f  cut pairs %5d  tabs full %5d  shrunk %5d  "
+              "dropped %5d  %.2f s\n",
+              what, s.pages.size(), tiled, s.pieces.size(), s.scale, s.cut_pairs, tabs - s.tabs_shrunk, s.tabs_shrunk,
+              s.tabs_dropped, t1 - t0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model, paper = "a4";
+  double tabu_s = 30;
+  std::vector<double> heights;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--tabu") && i + 1 < argc) tabu_s = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--height") && i + 1 < argc) heights.push_back(std::atof(argv[++i]));
+    else if (!std::strcmp(argv[i], "--paper") && i + 1 < argc) paper = argv[++i];
+    else model = argv[i];
+  }
+  if (model.empty()) {
+    std::fprintf(stderr, "usage: bench_split MODEL [--tabu S] [--height MM]... [--paper NAME]\n");
+    return 2;
+  }
+  if (heights.empty()) heights = {200};
+  try {
+    const Mesh mesh = load_valid_mesh(model);
+    const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+    TabuOptions to = fast_tabu_options();
+    to.time_limit = tabu_s;
+    const Net net = tabu_unfold(mesh, topo, to).net;
+    std::printf("%s: %d faces, %zu pieces, %d overlaps\n", model.c_str(), mesh.num_faces(), net.pieces.size(),
+                net.overlaps);
+    LayoutOptions o;
+    o.paper = parse_paper(paper);
+    report("fit", mesh, net, o);
+    const BoundingBox bb = bounding_box(mesh.positions);
+    for (double h : heights) {
+      std::printf("height %.0f mm:\n", h);
+      // The same target layout_sheets splits for: the printable area below the footer, room for tabs.
+      SplitOptions so;
+      so.width = o.paper.width - 2 * o.margin;
+      so.height = o.paper.height - 2 * o.margin - 6;
+      so.scale = h / (bb.max.y() - bb.min.y()) / net.scale;
+      so.pad = o.tab_width + 0.5;
+      double area = 0;
+      for (const auto& c : net.corners)
+        area += 0.5 * std::abs((c[1] - c[0]).x() * (c[2] - c[0]).y() - (c[1] - c[0]).y() * (c[2] - c[0]).x());
+      area *= so.scale * so.scale;
+      std::printf("  parts: lower bound %d (face area / printable area)", static_cast<int>(std::ceil(area / (so.width * so.height))));
+      const std::pair<SplitStrategy, const char*> strategies[] = {{SplitStrategy::BottomUp, "bottom-up"},
+                                                                  {SplitStrategy::BottomUpLargestFirst, "bottom-up largest-first"},
+                                                                  {SplitStrategy::BfsChunks, "bfs-chunks"}};
+      for (const auto& [strategy, name] : strategies) {
+        so.strategy = strategy;
+        const double t0 = now();
+        const SplitResult r = split_net(net, so);
+        std::printf(", %s %zu (%.2f s)", name, r.net.pieces.size(), now() - t0);
+      }
+      std::printf("\n");
+      LayoutOptions e = o;
+      e.size_mode = SizeMode::Height;
+      e.size = h;
+      for (const auto& [mode, name] : {std::pair{Oversize::Split, "split"}, std::pair{Oversize::Tile, "tile"},
+                                       std::pair{Oversize::Shrink, "shrink"}}) {
+        e.oversize = mode;
+        report(name, mesh, net, e);
+      }
+    }
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "bench_split: %s\n", ex.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,180 @@
+#include "layout/split.h"
+
+#include <algorithm>
+#include <deque>
+#include <numeric>
+
+#include "unfold/metrics.h"
+
+namespace flowfold {
+
+bool fits_area(const std::vector<Vec2>& points_mm, double width, double height, double pad) {
+  const OrientedBox box = min_area_box(points_mm);  // box.width >= box.height
+  const double long_side = std::max(width, height), short_side = std::min(width, height);
+  return box.width + 2 * pad <= long_side + 1e-9 && box.height + 2 * pad <= short_side + 1e-9;
+}
+
+namespace {
+
+/// One piece's tree, indexed by position in NetPiece::faces (parents before children).
+struct PieceTree {
+  std::vector<int> faces;
+  std::vector<int> parent;                 // local index, -1 at the root
+  std::vector<std::vector<int>> children;  // local indices, in face order
+};
+
+PieceTree piece_tree(const Net& net, const NetPiece& piece) {
+  PieceTree t;
+  t.faces = piece.faces;
+  const int n = static_cast<int>(t.faces.size());
+  std::vector<int> local(net.num_faces(), -1);
+  for (int i = 0; i < n; ++i) local[t.faces[i]] = i;
+  t.parent.assign(n, -1);
+  t.children.assign(n, {});
+  for (int i = 0; i < n; ++i) {
+    const int p = net.parent[t.faces[i]];
+    if (p >= 0 && local[p] >= 0 && t.faces[i] != piece.root) {
+      t.parent[i] = local[p];
+      t.children[local[p]].push_back(i);
+    }
+  }
+  return t;
+}
+
+class Splitter {
+ public:
+  Splitter(const Net& net, const SplitOptions& o) : net_(net), o_(o) {}
+
+  std::vector<Vec2> triangle(int f) const {
+    const auto& c = net_.corners[f];
+    return {c[0] * o_.scale, c[1] * o_.scale, c[2] * o_.scale};
+  }
+  bool fits(const std::vector<Vec2>& pts) const { return fits_area(pts, o_.width, o_.height, o_.pad); }
+
+  /// The hull of two point sets (both already hulls or small).
+  static std::vector<Vec2> merged(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+    std::vector<Vec2> pts = a;
+    pts.insert(pts.end(), b.begin(), b.end());
+    return convex_hull(std::move(pts));
+  }
+
+  /// Marks the local faces that start a new part (cut from their parent).
+  std::vector<char> bottom_up(const PieceTree& t, bool largest_first, int& too_large) const {
+    const int n = static_cast<int>(t.faces.size());
+    std::vector<char> cut(n, 0), open(n, 0);
+    std::vector<std::vector<Vec2>> hull(n);
+    std::vector<double> area(n, 0);
+    for (int i = n - 1; i >= 0; --i) {
+      hull[i] = convex_hull(triangle(t.faces[i]));
+      const auto& q = net_.corners[t.faces[i]];
+      area[i] = 0.5 * std::abs((q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x());
+      if (!fits(hull[i])) {
+        ++too_large;
+        for (int c : t.children[i]) cut[c] = 1;
+        continue;  // not open: its parent cuts it off too
+      }
+      std::vector<int> kids = t.children[i];
+      std::stable_sort(kids.begin(), kids.end(), [&](int a, int b) {
+        return largest_first ? area[a] > area[b] : area[a] < area[b];
+      });
+      for (int c : kids) {
+        if (open[c]) {
+          std::vector<Vec2> h = merged(hull[i], hull[c]);
+          if (fits(h)) {
+            hull[i] = std::move(h);
+            area[i] += area[c];
+            hull[c].clear();
+            continue;
+          }
+        }
+        cut[c] = 1;
+        hull[c].clear();
+      }
+      open[i] = 1;
+    }
+    return cut;
+  }
+
+  std::vector<char> bfs_chunks(const PieceTree& t, int& too_large) const {
+    const int n = static_cast<int>(t.faces.size());
+    std::vector<char> cut(n, 0);
+    std::deque<int> pending;
+    for (int i = 0; i < n; ++i)
+      if (t.parent[i] < 0) pending.push_back(i);
+    while (!pending.empty()) {
+      const int r = pending.front();
+      pending.pop_front();
+      std::vector<Vec2> hull = convex_hull(triangle(t.faces[r]));
+      if (!fits(hull)) {
+        ++too_large;
+        for (int c : t.children[r]) cut[c] = 1, pending.push_back(c);
+        continue;
+      }
+      std::deque<int> queue(t.children[r].begin(), t.children[r].end());
+      while (!queue.empty()) {
+        const int c = queue.front();
+        queue.pop_front();
+        std::vector<Vec2> h = merged(hull, triangle(t.faces[c]));
+        if (fits(h)) {
+          hull = std::move(h);
+          queue.insert(queue.end(), t.children[c].begin(), t.children[c].end());
+        } else {
+          cut[c] = 1;
+          pending.push_back(c);
+        }
+      }
+    }
+    return cut;
+  }
+
+ private:
+  const Net& net_;
+  const SplitOptions& o_;
+};
+
+}  // namespace
+
+SplitResult split_net(const Net& net, const SplitOptions& options) {
+  SplitResult r;
+  r.net = net;
+  r.net.pieces.clear();
+  const Splitter splitter(net, options);
+  for (size_t p = 0; p < net.pieces.size(); ++p) {
+    const NetPiece& piece = net.pieces[p];
+    std::vector<Vec2> pts;
+    for (int f : piece.faces)
+      for (const Vec2& c : net.corners[f]) pts.push_back(c * options.scale);
+    if (piece.faces.empty() || splitter.fits(pts)) {
+      r.net.pieces.push_back(piece);
+      r.source.push_back(static_cast<int>(p));
+      continue;
+    }
+    const PieceTree t = piece_tree(net, piece);
+    std::vector<char> cut;
+    switch (options.strategy) {
+      case SplitStrategy::BottomUp: cut = splitter.bottom_up(t, false, r.too_large); break;
+      case SplitStrategy::BottomUpLargestFirst: cut = splitter.bottom_up(t, true, r.too_large); break;
+      case SplitStrategy::BfsChunks: cut = splitter.bfs_chunks(t, r.too_large); break;
+    }
+    // Parts in the order of their roots; a face belongs to its parent's part unless it was cut off.
+    const int n = static_cast<int>(t.faces.size());
+    std::vector<int> part(n, -1);
+    const size_t first = r.net.pieces.size();
+    for (int i = 0; i < n; ++i) {
+      const int f = t.faces[i];
+      if (t.parent[i] < 0 || cut[i]) {
+        part[i] = static_cast<int>(r.net.pieces.size() - first);
+        r.net.pieces.push_back(NetPiece{f, {}});
+        r.source.push_back(static_cast<int>(p));
+        r.net.parent[f] = -1;
+      } else {
+        part[i] = part[t.parent[i]];
+      }
+      r.net.pieces[first + part[i]].faces.push_back(f);
+    }
+    r.cuts += static_cast<int>(r.net.pieces.size() - first) - 1;
+  }
+  return r;
+}
+
+}  // namespace flowfold
