@@ -61,7 +61,8 @@ nlohmann::ordered_json to_json(const std::string& path, const LoadInfo& info, co
   j["repaired"] = {{"flipped_faces", r.flipped_faces},
                    {"degenerate_faces", r.degenerate_faces},
                    {"duplicate_faces", r.duplicate_faces},
-                   {"unused_vertices", r.unused_vertices}};
+                   {"unused_vertices", r.unused_vertices},
+                   {"split_vertices", r.split_vertices}};
   if (r.bbox.empty()) {
     j["bbox"] = nullptr;
   } else {
@@ -111,7 +112,8 @@ std::string to_text(const std::string& path, const LoadInfo& info, const Mesh& m
   o << "  orientable   " << (r.orientable ? "yes" : "no") << "\n";
   o << "  non-finite   " << r.non_finite_vertices << " vertices\n";
   o << "  repaired     " << r.flipped_faces << " faces flipped, " << r.degenerate_faces << " degenerate and "
-    << r.duplicate_faces << " duplicate faces removed, " << r.unused_vertices << " unused vertices removed\n";
+    << r.duplicate_faces << " duplicate faces removed, " << r.unused_vertices << " unused vertices removed, "
+    << r.split_vertices << " vertices split where fans touch\n";
   if (!r.bbox.empty())
     o << "  bbox         " << vec(r.bbox.min) << " .. " << vec(r.bbox.max) << ", diagonal " << num(r.bbox.diagonal())
       << "\n";

@@ -102,8 +102,15 @@ void drop_unused_vertices(Mesh& mesh, MeshReport& r) {
     for (int& v : t) v = remap[v];
 }
 
-// Vertices whose incident corners do not form a single fan through manifold edges.
-void find_non_manifold_vertices(const Mesh& mesh, const Topology& topo, MeshReport& r) {
+bool has_non_manifold_edge(const Topology& topo) {
+  for (const Edge& e : topo.edges)
+    if (e.sides.size() > 2 || (e.sides.size() == 2 && e.sides[0][0] == e.sides[1][0])) return true;
+  return false;
+}
+
+// The fan of each face corner: corners around one vertex joined through manifold edges share a class.
+// Returns the class root per corner 3f + k.
+std::vector<int> corner_fans(const Mesh& mesh, const Topology& topo) {
   const int nf = mesh.num_faces();
   UnionFind corners(3 * nf);
   for (int f = 0; f < nf; ++f)
@@ -118,17 +125,42 @@ void find_non_manifold_vertices(const Mesh& mesh, const Topology& topo, MeshRepo
           if (mesh.faces[n][cn] == v) corners.unite(3 * f + c, 3 * n + cn);
       }
     }
+  std::vector<int> fan(3 * nf);
+  for (int i = 0; i < 3 * nf; ++i) fan[i] = corners.find(i);
+  return fan;
+}
+
+// Vertices whose incident corners do not form a single fan through manifold edges (bow ties). Unless there
+// is a non-manifold edge (where splitting would tear the surface open), every fan but the first
+// gets its own copy of the vertex: the fans only touched at a point, which paper cannot hold together anyway,
+// so the surface and every edge stay as they were. Returns true when it split.
+bool find_and_split_non_manifold_vertices(Mesh& mesh, const Topology& topo, MeshReport& r) {
+  const std::vector<int> fan = corner_fans(mesh, topo);
   std::vector<int> fan_root(mesh.num_vertices(), -1);
   std::vector<char> bad(mesh.num_vertices(), 0);
-  for (int f = 0; f < nf; ++f)
+  for (int f = 0; f < mesh.num_faces(); ++f)
     for (int c = 0; c < 3; ++c) {
       int v = mesh.faces[f][c];
-      int root = corners.find(3 * f + c);
-      if (fan_root[v] < 0) fan_root[v] = root;
-      else if (fan_root[v] != root) bad[v] = 1;
+      if (fan_root[v] < 0) fan_root[v] = fan[3 * f + c];
+      else if (fan_root[v] != fan[3 * f + c]) bad[v] = 1;
     }
   for (int v = 0; v < mesh.num_vertices(); ++v)
     if (bad[v] && r.non_manifold_vertices++ == 0) r.first_non_manifold_vertex = v;
+  if (r.non_manifold_vertices == 0 || has_non_manifold_edge(topo)) return false;
+  std::vector<int> copy_of_fan(3 * mesh.num_faces(), -1);  // by fan root: the vertex its corners now use
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      int& v = mesh.faces[f][c];
+      const int root = fan[3 * f + c];
+      if (!bad[v] || root == fan_root[v]) continue;
+      if (copy_of_fan[root] < 0) {
+        copy_of_fan[root] = mesh.num_vertices();
+        mesh.positions.push_back(mesh.positions[v]);
+        ++r.split_vertices;
+      }
+      v = copy_of_fan[root];
+    }
+  return true;
 }
 
 // Makes each component's orientation consistent by breadth-first propagation over manifold edges; a conflict
@@ -190,7 +222,8 @@ void orient(Mesh& mesh, const Topology& topo, const std::vector<int>& comp, int 
 }  // namespace
 
 bool MeshReport::unfoldable() const {
-  return faces > 0 && non_manifold_edges == 0 && non_manifold_vertices == 0 && orientable && non_finite_vertices == 0;
+  return faces > 0 && non_manifold_edges == 0 && (non_manifold_vertices == 0 || split_vertices > 0) && orientable &&
+         non_finite_vertices == 0;
 }
 
 std::string MeshReport::problem() const {
@@ -203,7 +236,7 @@ std::string MeshReport::problem() const {
            "vertices " + std::to_string(first_non_manifold_edge[0]) + " and " +
            std::to_string(first_non_manifold_edge[1]) + ", on input face " +
            std::to_string(first_non_manifold_edge_face) + ")";
-  if (non_manifold_vertices > 0)
+  if (non_manifold_vertices > 0 && split_vertices == 0)
     return std::to_string(non_manifold_vertices) + " non-manifold vertices, where separate fans of faces touch "
            "(first: vertex " + std::to_string(first_non_manifold_vertex) + ")";
   if (!orientable) {
@@ -240,6 +273,7 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
   }
 
   Topology topo = build_topology(m.num_vertices(), m.faces);
+  if (find_and_split_non_manifold_vertices(m, topo, r)) topo = build_topology(m.num_vertices(), m.faces);
   r.vertices = m.num_vertices();
   r.faces = m.num_faces();
   r.edges = topo.num_edges();
@@ -291,7 +325,6 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
     ++r.boundary_loops;
     ++r.components[comp[e.sides[0][0]]].boundary_loops;
   }
-  find_non_manifold_vertices(m, topo, r);
   orient(m, topo, comp, ncomp, options.repair, r);
   for (ComponentReport& c : r.components) {
     c.euler = c.vertices - c.edges + c.faces;

@@ -9,8 +9,9 @@
 namespace flowfold {
 
 struct ValidateOptions {
-  /// Apply the safe repairs: remove degenerate and duplicate faces and unused vertices, make the orientation
-  /// of each orientable component consistent (closed components outward). False: report only.
+  /// Apply the safe repairs: remove degenerate and duplicate faces and unused vertices, split vertices where
+  /// separate fans touch, make the orientation of each orientable component consistent (closed components
+  /// outward). False: report only.
   bool repair = true;
   /// A face is degenerate when two corners are the same vertex or its area is below this × bbox diagonal².
   double degenerate_area = 1e-14;
@@ -36,6 +37,9 @@ struct MeshReport {
   int first_non_manifold_edge_face = -1;               ///< input id of one face on it
   int non_manifold_vertices = 0;    ///< vertices whose faces form more than one fan (bow ties)
   int first_non_manifold_vertex = -1;
+  /// Vertices added by the repair that gives every fan of a non-manifold vertex its own copy (only when there
+  /// is no non-manifold edge); the fans touched at a point only, so the surface is the same.
+  int split_vertices = 0;
   bool orientable = true;
   int first_non_orientable_face = -1;  ///< input id of a face where the orientation cannot be made consistent
   int flipped_faces = 0;            ///< faces whose orientation was reversed to make it consistent / outward

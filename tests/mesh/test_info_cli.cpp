@@ -45,11 +45,15 @@ TEST_CASE("flowfold info --json agrees with validate_mesh") {
   CHECK(j["components"].size() == 1);
   CHECK(j["components"][0]["genus"] == 0);
   CHECK(j["unfoldable"] == true);
-  const auto bad = run("info --json '" + data_path("topology/bowtie.obj") + "'");
-  CHECK(bad.code == 4);
-  auto jb = nlohmann::json::parse(bad.out);
-  CHECK(jb["unfoldable"] == false);
+  const auto bow = run("info --json '" + data_path("topology/bowtie.obj") + "'");
+  CHECK(bow.code == 0);
+  auto jb = nlohmann::json::parse(bow.out);
+  CHECK(jb["unfoldable"] == true);
   CHECK(jb["non_manifold_vertices"] == 1);
+  CHECK(jb["repaired"]["split_vertices"] == 1);
+  const auto bad = run("info --json '" + data_path("topology/fin.obj") + "'");
+  CHECK(bad.code == 4);
+  CHECK(nlohmann::json::parse(bad.out)["unfoldable"] == false);
   // Deterministic output.
   CHECK(run("info --json '" + data_path("cube/cube.gltf") + "'").out == r.out);
 }

@@ -58,25 +58,54 @@ TEST_CASE("a Möbius strip is non-orientable and refused") {
   CHECK_THROWS_AS(require_unfoldable(r, "strip"), TopologyError);
 }
 
-TEST_CASE("non-manifold edge and vertex are reported with the first offender") {
+TEST_CASE("a non-manifold edge is refused with the first offender; its vertices are not split") {
   Mesh fin = load_mesh(data_path("topology/fin.obj"));
+  const int vertices_before = fin.num_vertices();
   MeshReport r = validate_mesh(fin, {});
   CHECK(r.non_manifold_edges == 1);
   CHECK(r.first_non_manifold_edge == std::array<int, 2>{0, 1});
+  CHECK(r.split_vertices == 0);  // splitting there would tear the surface open
+  CHECK(fin.num_vertices() == vertices_before);
   CHECK_FALSE(r.unfoldable());
-  Mesh bow = load_mesh(data_path("topology/bowtie.obj"));
-  r = validate_mesh(bow, {});
-  CHECK(r.non_manifold_edges == 0);
-  CHECK(r.non_manifold_vertices == 1);
-  CHECK(r.first_non_manifold_vertex == 0);
-  try {
-    require_unfoldable(r, "bowtie.obj");
-    FAIL("no error");
-  } catch (const TopologyError& e) {
-    CHECK(e.file() == "bowtie.obj");
-    CHECK(std::string(e.what()).find("1 non-manifold vert") != std::string::npos);
-    CHECK(std::string(e.what()).find("vertex 0") != std::string::npos);
+  CHECK(r.problem().find("non-manifold edge") != std::string::npos);
+}
+
+TEST_CASE("a bow-tie vertex (two fans touching at a point) is split into one vertex per fan") {
+  const Mesh input = load_mesh(data_path("topology/bowtie.obj"));
+  for (bool repair : {true, false}) {
+    CAPTURE(repair);
+    Mesh bow = input;
+    MeshReport r = validate_mesh(bow, {repair});
+    CHECK(r.non_manifold_edges == 0);
+    CHECK(r.non_manifold_vertices == 1);
+    CHECK(r.first_non_manifold_vertex == 0);
+    CHECK(r.split_vertices == 1);
+    CHECK(r.unfoldable());
+    CHECK(r.problem().empty());
+    // The two tetrahedra are now separate closed genus-0 components.
+    REQUIRE(r.components.size() == 2);
+    for (const ComponentReport& c : r.components) {
+      CHECK(c.euler == 2);
+      CHECK(c.genus == 0);
+      CHECK(c.boundary_loops == 0);
+    }
+    CHECK(r.vertices == input.num_vertices() + 1);
+    CHECK(bow.num_vertices() == input.num_vertices() + (repair ? 1 : 0));
   }
+  // The repaired surface is the same: every face keeps its corner positions (up to the orientation repair,
+  // which swaps corners 1 and 2), and validation is idempotent.
+  Mesh bow = input;
+  validate_mesh(bow, {});
+  REQUIRE(bow.num_faces() == input.num_faces());
+  for (int f = 0; f < bow.num_faces(); ++f) {
+    CHECK(bow.corner(f, 0) == input.corner(f, 0));
+    const bool same = bow.corner(f, 1) == input.corner(f, 1) && bow.corner(f, 2) == input.corner(f, 2);
+    const bool flipped = bow.corner(f, 1) == input.corner(f, 2) && bow.corner(f, 2) == input.corner(f, 1);
+    CHECK((same || flipped));
+  }
+  const MeshReport again = validate_mesh(bow, {});
+  CHECK(again.non_manifold_vertices == 0);
+  CHECK(again.split_vertices == 0);
 }
 
 TEST_CASE("NaN and infinite coordinates are reported, not repaired") {
