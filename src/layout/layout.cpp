@@ -804,6 +804,9 @@ Sheets Layouter::run() {
                                  std::to_string(split_.cuts + split_pieces) + " parts (" +
                                  std::to_string(split_.cuts) + " more glued edges)");
     }
+    if (split_.too_large > 0)
+      sheets_.warnings.push_back(std::to_string(split_.too_large) + " face(s) are larger than a page on their own at "
+                                 "this size and are tiled");
   } else {
     prepare_net();
     locals = build_locals(scale);
