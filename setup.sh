@@ -8,7 +8,7 @@ cd "$(dirname "$0")"
 JOBS=${JOBS:-2}
 
 PACKAGES="build-essential cmake pkg-config libeigen3-dev libopenmesh-dev libcairo2-dev libpango1.0-dev
-  libcli11-dev libtinygltf-dev nlohmann-json3-dev doctest-dev libdxflib-dev fonts-dejavu-core"
+  libcli11-dev libtinygltf-dev nlohmann-json3-dev doctest-dev libdxflib-dev libjpeg62-turbo-dev fonts-dejavu-core"
 TEST_PACKAGES="ca-certificates gzip qpdf poppler-utils libxml2-utils w3c-sgml-lib librsvg2-bin python3 python3-ezdxf clang"
 
 install_packages() {

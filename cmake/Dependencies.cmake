@@ -32,3 +32,6 @@ flowfold_require_pkgconfig(PANGOCAIRO pangocairo libpango1.0-dev)
 # DXF for laser software, written through dxflib (the library LibreCAD and QCAD use), which gets the
 # header, table and entity sections right for the readers we target.
 flowfold_require_pkgconfig(DXFLIB dxflib libdxflib-dev)
+# JPEG textures (most glTF and OBJ/MTL models use them), decoded by libjpeg-turbo: a well-kept decoder of
+# untrusted files; Cairo reads only PNG.
+flowfold_require_pkgconfig(LIBJPEG libjpeg libjpeg62-turbo-dev)

@@ -19,4 +19,4 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cpp CONTENT "
 
 flowfold_module(flowfold_render
   SOURCES ${sources} ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cpp
-  DEPENDS flowfold_layout PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::DXFLIB)
+  DEPENDS flowfold_layout PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::DXFLIB PkgConfig::LIBJPEG)
