@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the generated examples beside this script (output committed): icosphere.obj and box_textured.gltf.
+"""Writes the generated examples beside this script (output committed): icosphere.obj, box_textured.gltf and box_tinted.gltf.
 cube.obj is hand-written. All CC0-1.0 (made for flowfold). Deterministic."""
 import base64
 import json
@@ -65,6 +65,11 @@ def main():
     # The cube of make_test_data is 20 mm; scale it to 40 mm by a node transform.
     g.j["nodes"] = [{"mesh": 0, "scale": [2, 2, 2]}]
     with open(os.path.join(HERE, "box_textured.gltf"), "w") as out:
+        out.write(g.gltf())
+    # The same box tinted: glTF's base colour is texture x baseColorFactor (linear light).
+    g.j["materials"] = [{"name": "tinted checker", "pbrMetallicRoughness": {
+        "baseColorTexture": {"index": 0}, "baseColorFactor": [1.0, 0.5, 0.2, 1.0]}}]
+    with open(os.path.join(HERE, "box_tinted.gltf"), "w") as out:
         out.write(g.gltf())
 
 

@@ -13,6 +13,9 @@ using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<int, 3>;
 
+/// How a texture continues outside UV [0, 1] along one axis (glTF sampler wrapS/wrapT; OBJ `-clamp on`).
+enum class TextureWrap { repeat, mirrored_repeat, clamp_to_edge };
+
 /// A material as the input describes it: base colour and an optional base-colour texture.
 struct Material {
   std::string name;
@@ -20,6 +23,11 @@ struct Material {
   std::string texture_path;                              ///< resolved path inside the model's folder, or empty
   std::vector<unsigned char> texture_bytes;              ///< encoded image (PNG/JPEG) when embedded, else empty
   std::string texture_mime;                              ///< "image/png", "image/jpeg" or empty
+  /// Linear RGB factor the texture is multiplied by (glTF baseColorFactor; 1 for OBJ, whose viewers show
+  /// map_Kd as it is, without Kd).
+  std::array<double, 3> texture_factor{1.0, 1.0, 1.0};
+  TextureWrap wrap_u = TextureWrap::repeat;  ///< along the image's width
+  TextureWrap wrap_v = TextureWrap::repeat;  ///< along the image's height
 };
 
 /// A triangle mesh. Faces are counter-clockwise seen from outside.

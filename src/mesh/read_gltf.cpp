@@ -278,6 +278,36 @@ Eigen::Matrix4d node_matrix(const tinygltf::Node& node) {
   return t.matrix();
 }
 
+/// Which TEXCOORD_n set a material's base-colour texture reads, and the KHR_texture_transform affine map of
+/// those UVs (identity without the extension), applied when the faces are read.
+struct UvMapping {
+  int set = 0;
+  Eigen::Matrix<double, 2, 3> transform = Eigen::Matrix<double, 2, 3>::Identity();
+};
+
+UvMapping base_color_uv_mapping(const tinygltf::Material& m) {
+  const tinygltf::TextureInfo& info = m.pbrMetallicRoughness.baseColorTexture;
+  UvMapping u;
+  u.set = std::max(0, info.texCoord);
+  auto it = info.extensions.find("KHR_texture_transform");
+  if (it == info.extensions.end() || !it->second.IsObject()) return u;
+  const tinygltf::Value& t = it->second;
+  auto pair = [&](const char* key, double x, double y) -> Eigen::Vector2d {
+    if (!t.Has(key)) return {x, y};
+    const tinygltf::Value& a = t.Get(key);
+    if (!a.IsArray() || a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber()) return {x, y};
+    return {a.Get(0).GetNumberAsDouble(), a.Get(1).GetNumberAsDouble()};
+  };
+  const Eigen::Vector2d offset = pair("offset", 0, 0), scale = pair("scale", 1, 1);
+  const double rotation = t.Has("rotation") && t.Get("rotation").IsNumber() ? t.Get("rotation").GetNumberAsDouble() : 0;
+  if (t.Has("texCoord") && t.Get("texCoord").IsInt()) u.set = std::max(0, t.Get("texCoord").GetNumberAsInt());
+  // The extension's T·R·S with the ratified rotation (v points down): u' = cos·u + sin·v, v' = −sin·u + cos·v.
+  const double c = std::cos(rotation), s = std::sin(rotation);
+  u.transform << c * scale.x(), s * scale.y(), offset.x(), -s * scale.x(), c * scale.y(), offset.y();
+  if (!u.transform.allFinite()) u.transform = Eigen::Matrix<double, 2, 3>::Identity();
+  return u;
+}
+
 struct Builder {
   const tinygltf::Model& model;
   const Reader& reader;
@@ -310,9 +340,18 @@ struct Builder {
     std::vector<double> pos = reader.read(pos_it->second, TINYGLTF_TYPE_VEC3, what + " POSITION", nv);
     std::vector<double> uv;
     size_t nuv = 0;
-    if (auto it = prim.attributes.find("TEXCOORD_0"); it != prim.attributes.end()) {
-      uv = reader.read(it->second, TINYGLTF_TYPE_VEC2, what + " TEXCOORD_0", nuv);
-      if (nuv != nv) reader.fail(what + ": TEXCOORD_0 and POSITION counts differ");
+    const int material = prim.material >= 0 && prim.material < static_cast<int>(model.materials.size()) ? prim.material : -1;
+    const UvMapping mapping = material >= 0 ? base_color_uv_mapping(model.materials[material]) : UvMapping{};
+    const std::string uv_name = "TEXCOORD_" + std::to_string(mapping.set);
+    if (auto it = prim.attributes.find(uv_name); it != prim.attributes.end()) {
+      uv = reader.read(it->second, TINYGLTF_TYPE_VEC2, what + " " + uv_name, nuv);
+      if (nuv != nv) reader.fail(what + ": " + uv_name + " and POSITION counts differ");
+      for (size_t i = 0; i < nuv; ++i) {
+        const Eigen::Vector2d t = mapping.transform * Eigen::Vector3d(uv[2 * i], uv[2 * i + 1], 1.0);
+        uv[2 * i] = t.x(), uv[2 * i + 1] = t.y();
+      }
+    } else if (mapping.set > 0 && material >= 0 && model.materials[material].pbrMetallicRoughness.baseColorTexture.index >= 0) {
+      warn_once("a base-colour texture reads " + uv_name + ", which its primitive lacks; painted flat");
     }
     std::vector<uint32_t> idx;
     if (prim.indices >= 0) {
@@ -360,7 +399,6 @@ struct Builder {
       uv_started = true;
       mesh.corner_uv.resize(mesh.faces.size(), {Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero()});
     }
-    const int material = prim.material >= 0 && prim.material < static_cast<int>(model.materials.size()) ? prim.material : -1;
     for (auto t : tris) {
       if (mirror) std::swap(t[1], t[2]);
       mesh.face_id.push_back(mesh.num_faces());
@@ -409,8 +447,20 @@ void convert_materials(const tinygltf::Model& model, const ReadContext& context,
     m.name = gm.name;
     const auto& f = gm.pbrMetallicRoughness.baseColorFactor;
     for (int k = 0; k < 4 && k < static_cast<int>(f.size()); ++k) m.base_color[k] = f[k];
+    // glTF: the base colour is texture × factor.
+    for (int k = 0; k < 3; ++k) m.texture_factor[k] = m.base_color[k];
     int tex = gm.pbrMetallicRoughness.baseColorTexture.index;
     if (tex >= 0 && tex < static_cast<int>(model.textures.size())) {
+      const int sampler = model.textures[tex].sampler;
+      if (sampler >= 0 && sampler < static_cast<int>(model.samplers.size())) {
+        auto wrap = [](int w) {
+          return w == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? TextureWrap::clamp_to_edge
+                 : w == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? TextureWrap::mirrored_repeat
+                                                              : TextureWrap::repeat;
+        };
+        m.wrap_u = wrap(model.samplers[sampler].wrapS);
+        m.wrap_v = wrap(model.samplers[sampler].wrapT);
+      }
       int src = model.textures[tex].source;
       if (src >= 0 && src < static_cast<int>(model.images.size())) {
         const tinygltf::Image& img = model.images[src];

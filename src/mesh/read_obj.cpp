@@ -105,7 +105,10 @@ void read_mtl(ObjState& s, const std::string& reference) {
       // texture must stay inside the model's folder.
       std::string tex = resolve_reference(s.context.path, s.context.folder, mtl_prefix + ref, false);
       if (std::filesystem::is_regular_file(tex, ec)) {
-        s.result.mesh.materials[current].texture_path = tex;
+        Material& m = s.result.mesh.materials[current];
+        m.texture_path = tex;
+        for (size_t i = 1; i + 2 < tok.size(); ++i)
+          if (tok[i] == "-clamp" && tok[i + 1] == "on") m.wrap_u = m.wrap_v = TextureWrap::clamp_to_edge;
       } else {
         s.result.warnings.push_back("texture \"" + ref + "\" not found; left out");
       }

@@ -4,28 +4,13 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+
+#include "render/image_decode.h"
 
 namespace flowfold {
 
 namespace {
-
-struct ByteReader {
-  const std::vector<unsigned char>* bytes;
-  size_t pos = 0;
-};
-
-cairo_status_t read_bytes(void* closure, unsigned char* data, unsigned int length) {
-  auto* r = static_cast<ByteReader*>(closure);
-  if (r->pos + length > r->bytes->size()) return CAIRO_STATUS_READ_ERROR;
-  std::memcpy(data, r->bytes->data() + r->pos, length);
-  r->pos += length;
-  return CAIRO_STATUS_SUCCESS;
-}
-
-bool is_png(const std::vector<unsigned char>& b) {
-  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  return b.size() >= 8 && std::memcmp(b.data(), sig, 8) == 0;
-}
 
 /// The triangle grown outward by `d`: scaled about its incentre, which moves every side out by exactly d.
 std::array<Vec2, 3> grown(const std::array<Vec2, 3>& t, double d) {
@@ -39,6 +24,82 @@ std::array<Vec2, 3> grown(const std::array<Vec2, 3>& t, double d) {
   return {c + (t[0] - c) * k, c + (t[1] - c) * k, c + (t[2] - c) * k};
 }
 
+constexpr uintmax_t kMaxTextureFileBytes = uintmax_t{256} << 20;
+
+/// The file's bytes, or an empty vector with `error` set.
+std::vector<unsigned char> read_texture_file(const std::string& path, std::string& error) {
+  std::error_code ec;
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) {
+    error = "cannot read the file (" + ec.message() + ")";
+    return {};
+  }
+  if (size > kMaxTextureFileBytes) {
+    error = "file larger than " + std::to_string(kMaxTextureFileBytes >> 20) + " MiB";
+    return {};
+  }
+  std::vector<unsigned char> bytes(static_cast<size_t>(size));
+  std::ifstream in(path, std::ios::binary);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()))) {
+    error = "cannot read the file";
+    return {};
+  }
+  return bytes;
+}
+
+bool is_white(const std::array<double, 3>& f) { return f[0] == 1.0 && f[1] == 1.0 && f[2] == 1.0; }
+
+/// A copy of `s` with every texel multiplied by `factor` in linear light (decode sRGB, multiply, encode), as
+/// glTF's texture × baseColorFactor is meant; alpha is kept.
+cairo_surface_t* tinted(cairo_surface_t* s, const std::array<double, 3>& factor) {
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+  const cairo_format_t fmt = cairo_image_surface_get_format(s);
+  cairo_surface_t* t = cairo_image_surface_create(fmt, w, h);
+  if (cairo_surface_status(t) != CAIRO_STATUS_SUCCESS) return t;
+  std::array<std::array<uint8_t, 256>, 3> lut;
+  for (int c = 0; c < 3; ++c)
+    for (int v = 0; v < 256; ++v)
+      lut[c][v] = static_cast<uint8_t>(std::lround(255 * linear_to_srgb(srgb_to_linear(v / 255.0) * std::clamp(factor[c], 0.0, 1.0))));
+  cairo_surface_flush(s);
+  cairo_surface_flush(t);
+  const unsigned char* src = cairo_image_surface_get_data(s);
+  unsigned char* dst = cairo_image_surface_get_data(t);
+  const int ss = cairo_image_surface_get_stride(s), ds = cairo_image_surface_get_stride(t);
+  for (int y = 0; y < h; ++y) {
+    const auto* in = reinterpret_cast<const uint32_t*>(src + static_cast<size_t>(y) * ss);
+    auto* out = reinterpret_cast<uint32_t*>(dst + static_cast<size_t>(y) * ds);
+    for (int x = 0; x < w; ++x) {
+      const uint32_t p = in[x];
+      const uint32_t a = fmt == CAIRO_FORMAT_ARGB32 ? p >> 24 : 255;
+      uint32_t q = a << 24;
+      if (a == 0) {
+        out[x] = 0;
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) {
+        const int shift = 16 - 8 * c;
+        uint32_t v = (p >> shift) & 0xFF;
+        if (a < 255) v = std::min<uint32_t>(255, (v * 255 + a / 2) / a);  // ARGB32 is premultiplied
+        v = lut[c][v];
+        if (a < 255) v = (v * a + 127) / 255;
+        q |= v << shift;
+      }
+      out[x] = q;
+    }
+  }
+  cairo_surface_mark_dirty(t);
+  return t;
+}
+
+cairo_extend_t extend_of(TextureWrap w) {
+  switch (w) {
+    case TextureWrap::mirrored_repeat: return CAIRO_EXTEND_REFLECT;
+    case TextureWrap::clamp_to_edge: return CAIRO_EXTEND_PAD;
+    case TextureWrap::repeat: break;
+  }
+  return CAIRO_EXTEND_REPEAT;
+}
+
 }  // namespace
 
 double linear_to_srgb(double c) {
@@ -46,33 +107,87 @@ double linear_to_srgb(double c) {
   return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
 }
 
+double srgb_to_linear(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
 TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
+  // One decode per distinct image and factor: materials sharing an image share its surface (and PDF object).
+  struct Decoded {
+    std::string path;
+    const std::vector<unsigned char>* bytes;
+    std::array<double, 3> factor;
+    cairo_surface_t* surface;
+  };
+  std::vector<Decoded> decoded;
   for (const Material& m : mesh.materials) {
+    const bool embedded = !m.texture_bytes.empty();
+    if (!embedded && m.texture_path.empty()) {
+      surfaces_.push_back(nullptr);
+      continue;
+    }
     cairo_surface_t* s = nullptr;
-    if (!m.texture_bytes.empty()) {
-      if (is_png(m.texture_bytes)) {
-        ByteReader r{&m.texture_bytes};
-        s = cairo_image_surface_create_from_png_stream(read_bytes, &r);
+    bool found = false;
+    for (const Decoded& d : decoded)
+      if (d.factor == m.texture_factor && (embedded ? d.bytes && *d.bytes == m.texture_bytes : d.path == m.texture_path)) {
+        s = d.surface, found = true;
+        break;
       }
-    } else if (!m.texture_path.empty()) {
-      s = cairo_image_surface_create_from_png(m.texture_path.c_str());
+    if (!found) {
+      const std::string what = embedded ? "material '" + m.name + "': embedded " +
+                                              (m.texture_mime.empty() ? std::string("image") : m.texture_mime)
+                                        : "texture " + m.texture_path;
+      std::string error;
+      std::vector<unsigned char> file;
+      if (!embedded) file = read_texture_file(m.texture_path, error);
+      const std::vector<unsigned char>& bytes = embedded ? m.texture_bytes : file;
+      if (error.empty()) {
+        DecodedImage img = decode_image(bytes, is_white(m.texture_factor));
+        if (!img.warning.empty()) warnings_.push_back(what + ": " + img.warning);
+        error = img.error;
+        s = img.surface;
+        if (s && !is_white(m.texture_factor)) {
+          cairo_surface_t* t = tinted(s, m.texture_factor);
+          cairo_surface_destroy(s);
+          s = t;
+          if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+            cairo_surface_destroy(s);
+            s = nullptr;
+            error = "no memory for the tinted image";
+          }
+        }
+      }
+      if (!s) warnings_.push_back(what + ": " + error + "; its base colour is used instead");
+      if (s) images_.push_back(s);
+      decoded.push_back({embedded ? std::string() : m.texture_path, embedded ? &m.texture_bytes : nullptr,
+                         m.texture_factor, s});
     }
-    if (s && (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS || cairo_image_surface_get_width(s) <= 0 ||
-              cairo_image_surface_get_height(s) <= 0)) {
-      cairo_surface_destroy(s);
-      s = nullptr;
-    }
-    if (!s && (!m.texture_bytes.empty() || !m.texture_path.empty()))
-      warnings_.push_back("material '" + m.name + "': texture is not a readable PNG (" +
-                          (m.texture_mime.empty() ? std::string("unknown type") : m.texture_mime) +
-                          "); its base colour is used instead");
     surfaces_.push_back(s);
+  }
+  // Cairo has one extend mode for both axes: a face only needs the mode of an axis its UVs leave [0, 1] on.
+  face_extend_.assign(mesh.num_faces(), CAIRO_EXTEND_REPEAT);
+  std::vector<char> warned(mesh.materials.size(), 0);
+  for (int f = 0; f < mesh.num_faces() && mesh.has_uv(); ++f) {
+    if (!paints(f) || !surfaces_[mesh.face_material[f]]) continue;
+    const Material& m = mesh.materials[mesh.face_material[f]];
+    bool out_u = false, out_v = false;
+    for (const auto& uv : mesh.corner_uv[f]) {
+      out_u = out_u || uv.x() < -1e-6f || uv.x() > 1 + 1e-6f;
+      out_v = out_v || uv.y() < -1e-6f || uv.y() > 1 + 1e-6f;
+    }
+    TextureWrap w = out_u || !out_v ? m.wrap_u : m.wrap_v;
+    if (out_u && out_v && m.wrap_u != m.wrap_v && !warned[mesh.face_material[f]]) {
+      warned[mesh.face_material[f]] = 1;
+      warnings_.push_back("material '" + m.name + "': different wrap modes in u and v on faces whose UVs leave [0, 1] "
+                          "both ways; those faces use the u mode in both");
+    }
+    face_extend_[f] = extend_of(w);
   }
 }
 
 TexturePainter::~TexturePainter() {
-  for (cairo_surface_t* s : surfaces_)
-    if (s) cairo_surface_destroy(s);
+  for (cairo_surface_t* s : images_) cairo_surface_destroy(s);
 }
 
 bool TexturePainter::paints(int f) const {
@@ -109,13 +224,20 @@ void TexturePainter::set_source(cairo_t* cr, int f, const std::array<Vec2, 3>& p
     cairo_set_source_rgba(cr, 1, 1, 1, 1);
     return;
   }
-  const Eigen::Matrix2d A = T * P.inverse();
+  Eigen::Matrix2d A = T * P.inverse();
+  // UVs squashed to a point or a line (exporters write them) leave A singular, which Cairo refuses: show the
+  // texel at the UVs' centre over the whole face instead.
+  if (!(std::abs(T.determinant()) > 1e-6) || !A.allFinite()) {
+    A = Eigen::Matrix2d::Identity() * 1e-4;
+    t[0] = (t[0] + t[1] + t[2]) / 3.0;
+    if (!t[0].allFinite()) t[0] = Vec2(0, 0);
+  }
   const Vec2 b = t[0] - A * p[0];
   cairo_matrix_t mat;
   cairo_matrix_init(&mat, A(0, 0), A(1, 0), A(0, 1), A(1, 1), b.x(), b.y());
   cairo_pattern_t* pat = cairo_pattern_create_for_surface(s);
   cairo_pattern_set_matrix(pat, &mat);
-  cairo_pattern_set_extend(pat, CAIRO_EXTEND_REPEAT);  // glTF's default sampler wraps
+  cairo_pattern_set_extend(pat, face_extend_[f]);
   cairo_pattern_set_filter(pat, CAIRO_FILTER_GOOD);
   cairo_set_source(cr, pat);
   cairo_pattern_destroy(pat);

@@ -2,8 +2,11 @@
 // The model's own look on the sheets: each face filled with its material's base-colour texture mapped by
 // the face's UVs (an affine image pattern per triangle, clipped to the triangle grown by a small bleed so no
 // white seam shows where the blade wanders), or with the material's flat base colour when it has no
-// texture. Every material's image is decoded once and used as one Cairo surface, so a PDF embeds it once.
-// UVs follow glTF (origin at the image's top-left, v down); OBJ's v (up) is flipped.
+// texture. The texture is multiplied by the material's texture_factor (glTF baseColorFactor) in linear light,
+// texel by texel, as a glTF viewer does. Each distinct image (and factor) is decoded once, PNG or JPEG, into one
+// Cairo surface shared by all materials using it, so a PDF embeds it once (an untinted JPEG as the JPEG itself).
+// UVs follow glTF (origin at the image's top-left, v down); OBJ's v (up) is flipped when read. Outside
+// [0, 1] the image repeats, mirrors or clamps as the material's wrap modes say.
 #include <cairo.h>
 
 #include <array>
@@ -16,8 +19,9 @@ namespace flowfold {
 
 class TexturePainter {
  public:
-  /// Decodes every material's texture (PNG, embedded bytes or file). A texture that cannot be decoded
-  /// (JPEG, a missing file) falls back to the base colour, with a warning.
+  /// Decodes every material's texture (PNG or JPEG, embedded bytes or file). A texture that cannot be decoded
+  /// (corrupt, truncated, too large, unreadable file) falls back to the base colour, with a one-line warning
+  /// naming the file (or the material, for an embedded image).
   explicit TexturePainter(const Mesh& mesh);
   ~TexturePainter();
   TexturePainter(const TexturePainter&) = delete;
@@ -42,11 +46,15 @@ class TexturePainter {
  private:
   void set_source(cairo_t* cr, int f, const std::array<Vec2, 3>& corners) const;
   const Mesh& mesh_;
-  std::vector<cairo_surface_t*> surfaces_;  ///< per material, null without a usable texture
+  std::vector<cairo_surface_t*> images_;          ///< distinct decoded images, owned
+  std::vector<cairo_surface_t*> surfaces_;        ///< per material, into images_, null without a usable texture
+  std::vector<cairo_extend_t> face_extend_;       ///< per face: how its material's image continues past [0, 1]
   std::vector<std::string> warnings_;
 };
 
 /// A linear colour component in [0, 1] as sRGB (glTF base colours are linear; images and pages are sRGB).
 double linear_to_srgb(double c);
+/// The inverse: an sRGB component in [0, 1] as linear light.
+double srgb_to_linear(double c);
 
 }  // namespace flowfold

@@ -1,0 +1,410 @@
+// Texture images: JPEG decoding (RGB, grey, CMYK, broken ones), glTF's baseColorFactor × texture, wrap
+// modes, KHR_texture_transform, and a real JPEG-textured OBJ printed with its texture.
+#include <doctest/doctest.h>
+
+#include <cairo.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <jpeglib.h>
+#include <map>
+#include <set>
+
+#include "layout/layout.h"
+#include "mesh/load.h"
+#include "render/cutter_test_util.h"
+#include "render/image_decode.h"
+#include "render/render.h"
+#include "render/texture.h"
+
+using namespace flowfold;
+using namespace flowfold::testing;
+
+namespace {
+
+struct Rgb {
+  int r, g, b;
+};
+
+Rgb pixel(cairo_surface_t* s, int x, int y) {
+  cairo_surface_flush(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  const uint32_t p = *reinterpret_cast<const uint32_t*>(data + y * cairo_image_surface_get_stride(s) + 4 * x);
+  return {static_cast<int>((p >> 16) & 0xFF), static_cast<int>((p >> 8) & 0xFF), static_cast<int>(p & 0xFF)};
+}
+
+bool close(const Rgb& a, const Rgb& b, int tol) {
+  return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
+}
+
+/// A 16×16 JPEG of four solid 8×8 quadrants (one JPEG block each, so quality 100 keeps them flat), encoded
+/// here with libjpeg's compressor: `components` 1 (grey), 3 (RGB) or 4 (CMYK, stored inverted as Adobe does).
+std::vector<unsigned char> quadrant_jpeg(int components, const std::array<std::array<int, 4>, 4>& colours) {
+  jpeg_compress_struct c;
+  jpeg_error_mgr err;
+  c.err = jpeg_std_error(&err);
+  jpeg_create_compress(&c);
+  unsigned char* out = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest(&c, &out, &size);
+  c.image_width = 16, c.image_height = 16, c.input_components = components;
+  c.in_color_space = components == 1 ? JCS_GRAYSCALE : components == 3 ? JCS_RGB : JCS_CMYK;
+  jpeg_set_defaults(&c);
+  jpeg_set_quality(&c, 100, TRUE);
+  for (int k = 0; k < c.num_components; ++k) c.comp_info[k].h_samp_factor = c.comp_info[k].v_samp_factor = 1;
+  jpeg_start_compress(&c, TRUE);
+  std::vector<unsigned char> row(16 * components);
+  while (c.next_scanline < 16) {
+    const int y = static_cast<int>(c.next_scanline);
+    for (int x = 0; x < 16; ++x)
+      for (int k = 0; k < components; ++k) row[x * components + k] = static_cast<unsigned char>(colours[(y / 8) * 2 + x / 8][k]);
+    JSAMPROW r = row.data();
+    jpeg_write_scanlines(&c, &r, 1);
+  }
+  jpeg_finish_compress(&c);
+  jpeg_destroy_compress(&c);
+  std::vector<unsigned char> bytes(out, out + size);
+  std::free(out);
+  return bytes;
+}
+
+const std::array<std::array<int, 4>, 4> kRgbQuadrants = {{{230, 40, 20, 0}, {20, 200, 60, 0}, {30, 50, 220, 0}, {240, 220, 30, 0}}};
+
+/// The quadrant colours as decoded, at each quadrant's centre.
+std::array<Rgb, 4> quadrant_colours(cairo_surface_t* s) {
+  return {pixel(s, 4, 4), pixel(s, 12, 4), pixel(s, 4, 12), pixel(s, 12, 12)};
+}
+
+cairo_surface_t* decode_png_bytes(const std::vector<unsigned char>& bytes) {
+  DecodedImage d = decode_image(bytes);
+  REQUIRE(d.surface);
+  return d.surface;
+}
+
+/// sRGB byte → linear → × factor → sRGB byte, written here from the sRGB formulas (IEC 61966-2-1).
+int tinted_byte(int v, double factor) {
+  const double c = v / 255.0;
+  const double lin = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  const double t = lin * factor;
+  const double s = t <= 0.0031308 ? 12.92 * t : 1.055 * std::pow(t, 1 / 2.4) - 0.055;
+  return static_cast<int>(std::lround(255 * s));
+}
+
+std::string test_models() {
+  const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
+  return env ? env : "";
+}
+
+}  // namespace
+
+TEST_CASE("image decode: RGB, grey and CMYK JPEGs decode to their colours, in Cairo's RGB24 byte order") {
+  const std::vector<unsigned char> rgb = quadrant_jpeg(3, kRgbQuadrants);
+  DecodedImage d = decode_image(rgb);
+  REQUIRE(d.surface);
+  CHECK(d.error.empty());
+  CHECK(d.warning.empty());
+  CHECK(d.has_jpeg_mime);  // a PDF embeds the JPEG itself
+  CHECK(cairo_image_surface_get_format(d.surface) == CAIRO_FORMAT_RGB24);
+  CHECK(cairo_image_surface_get_width(d.surface) == 16);
+  const auto got = quadrant_colours(d.surface);
+  for (int q = 0; q < 4; ++q) {
+    CAPTURE(q);
+    CHECK(close(got[q], Rgb{kRgbQuadrants[q][0], kRgbQuadrants[q][1], kRgbQuadrants[q][2]}, 4));
+  }
+  cairo_surface_destroy(d.surface);
+
+  const std::vector<unsigned char> grey = quadrant_jpeg(1, {{{30, 0, 0, 0}, {100, 0, 0, 0}, {170, 0, 0, 0}, {240, 0, 0, 0}}});
+  d = decode_image(grey);
+  REQUIRE(d.surface);
+  const auto g = quadrant_colours(d.surface);
+  for (int q = 0; q < 4; ++q) CHECK(close(g[q], Rgb{30 + 70 * q, 30 + 70 * q, 30 + 70 * q}, 3));
+  cairo_surface_destroy(d.surface);
+
+  // Inks (c, m, y, k) stored inverted, as Photoshop's CMYK JPEGs (libjpeg writes the Adobe marker for CMYK).
+  const std::array<std::array<int, 4>, 4> inks = {{{0, 255, 255, 0}, {255, 0, 255, 0}, {0, 0, 0, 128}, {0, 0, 255, 0}}};
+  std::array<std::array<int, 4>, 4> stored;
+  for (int q = 0; q < 4; ++q)
+    for (int k = 0; k < 4; ++k) stored[q][k] = 255 - inks[q][k];
+  d = decode_image(quadrant_jpeg(4, stored));
+  REQUIRE(d.surface);
+  CHECK_FALSE(d.has_jpeg_mime);  // PDF viewers disagree on CMYK JPEGs: embed our RGB instead
+  const auto c = quadrant_colours(d.surface);
+  CHECK(close(c[0], Rgb{255, 0, 0}, 4));
+  CHECK(close(c[1], Rgb{0, 255, 0}, 4));
+  CHECK(close(c[2], Rgb{127, 127, 127}, 4));
+  CHECK(close(c[3], Rgb{255, 255, 0}, 4));
+  cairo_surface_destroy(d.surface);
+}
+
+TEST_CASE("image decode: truncated, corrupt and oversized images give a reason and no surface") {
+  const std::vector<unsigned char> rgb = quadrant_jpeg(3, kRgbQuadrants);
+  for (size_t keep : {size_t{3}, size_t{20}, rgb.size() / 2, rgb.size() - 2}) {
+    CAPTURE(keep);
+    const DecodedImage d = decode_image(std::vector<unsigned char>(rgb.begin(), rgb.begin() + keep));
+    CHECK_FALSE(d.surface);
+    CHECK(d.error.find("JPEG") != std::string::npos);
+    CHECK(d.error.find('\n') == std::string::npos);
+  }
+  // Garbage after the start-of-image marker, and a frame header that claims zero width.
+  std::vector<unsigned char> garbage = {0xFF, 0xD8, 0xFF};
+  for (int i = 0; i < 200; ++i) garbage.push_back(static_cast<unsigned char>(i * 37 + 11));
+  DecodedImage d = decode_image(garbage);
+  CHECK_FALSE(d.surface);
+  CHECK(d.error.rfind("corrupt JPEG", 0) == 0);
+  std::vector<unsigned char> zero_width = rgb;
+  for (size_t i = 0; i + 8 < zero_width.size(); ++i)
+    if (zero_width[i] == 0xFF && zero_width[i + 1] == 0xC0) {  // SOF0: length(2) precision(1) height(2) width(2)
+      zero_width[i + 7] = zero_width[i + 8] = 0;
+      break;
+    }
+  d = decode_image(zero_width);
+  CHECK_FALSE(d.surface);
+  CHECK_FALSE(d.error.empty());
+  // The size limit holds before anything is allocated for the pixels.
+  ImageDecodeOptions small;
+  small.max_pixels = 32;  // below the 16×16 JPEG and the 8×8 PNG
+  d = decode_image(rgb, true, small);
+  CHECK_FALSE(d.surface);
+  CHECK(d.error.find("beyond the limit") != std::string::npos);
+  const Mesh box = load_mesh(FLOWFOLD_SOURCE_DIR "/examples/box_textured.gltf");
+  d = decode_image(box.materials.at(0).texture_bytes, true, small);
+  CHECK_FALSE(d.surface);
+  CHECK(d.error.find("beyond the limit") != std::string::npos);
+  d = decode_image({'G', 'I', 'F', '8', '9', 'a'});
+  CHECK_FALSE(d.surface);
+  CHECK(d.error == "not a PNG or JPEG image");
+}
+
+TEST_CASE("textures: a truncated JPEG file gives one warning naming it, and the face its base colour") {
+  CutterTempDir dir("jpeg-broken");
+  const std::vector<unsigned char> rgb = quadrant_jpeg(3, kRgbQuadrants);
+  const std::string path = dir.file("broken.jpg");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(rgb.data()), static_cast<std::streamsize>(rgb.size() / 2));
+  }
+  Mesh mesh = make_cube(1.0);
+  Material m;
+  m.name = "skin";
+  m.base_color = {0.5, 0.5, 0.5, 1};
+  m.texture_path = path;
+  mesh.materials = {m, m};  // two materials, one file: decoded (and warned about) once
+  mesh.face_material.assign(mesh.num_faces(), 0);
+  mesh.face_material[0] = 1;
+  mesh.corner_uv.assign(mesh.num_faces(), {Eigen::Vector2f(0, 0), Eigen::Vector2f(1, 0), Eigen::Vector2f(0, 1)});
+  const TexturePainter painter(mesh);
+  REQUIRE(painter.warnings().size() == 1);
+  const std::string& w = painter.warnings()[0];
+  CHECK(w.find(path) != std::string::npos);
+  CAPTURE(w);
+  CHECK(w.find("truncated JPEG") != std::string::npos);
+  CHECK(w.find('\n') == std::string::npos);
+  CHECK(painter.paints(0));
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 40, 40);
+  cairo_t* cr = cairo_create(img);
+  painter.paint_face(cr, 0, {Vec2(0, 0), Vec2(40, 0), Vec2(0, 40)});
+  cairo_destroy(cr);
+  const int grey = static_cast<int>(std::lround(255 * linear_to_srgb(0.5)));
+  CHECK(close(pixel(img, 10, 10), Rgb{grey, grey, grey}, 2));
+  cairo_surface_destroy(img);
+}
+
+TEST_CASE("textures: glTF baseColorFactor multiplies the texture in linear light (examples/box_tinted.gltf)") {
+  const Mesh plain = load_mesh(FLOWFOLD_SOURCE_DIR "/examples/box_textured.gltf");
+  const Mesh tinted = load_mesh(FLOWFOLD_SOURCE_DIR "/examples/box_tinted.gltf");
+  REQUIRE(tinted.materials.size() == 1);
+  const std::array<double, 3> factor = tinted.materials[0].texture_factor;
+  CHECK(factor == std::array<double, 3>{1.0, 0.5, 0.2});
+  CHECK(plain.materials[0].texture_factor == std::array<double, 3>{1.0, 1.0, 1.0});
+  REQUIRE(plain.num_faces() == tinted.num_faces());
+  const TexturePainter painter(tinted);
+  CHECK(painter.warnings().empty());
+  cairo_surface_t* tex = decode_png_bytes(plain.materials[0].texture_bytes);
+  const int tw = cairo_image_surface_get_width(tex), th = cairo_image_surface_get_height(tex);
+  // Each face drawn on its own as a right triangle 80 mm wide, sampled at texel centres well inside.
+  int compared = 0, matched = 0, changed = 0;
+  for (int f = 0; f < tinted.num_faces(); ++f) {
+    // Texel centres land on pixel centres (0.125 mm = half a pixel in), where bilinear filtering is exact.
+    const std::array<Vec2, 3> corners = {Vec2(5.125, 5.125), Vec2(85.125, 5.125), Vec2(5.125, 85.125)};
+    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 360, 360);
+    cairo_t* cr = cairo_create(img);
+    cairo_scale(cr, 4, 4);  // 40 pixels per texel: a pixel centre is within 1/80 texel of the point sampled
+    painter.paint_face(cr, f, corners);
+    cairo_destroy(cr);
+    const auto& uv = tinted.corner_uv[f];
+    Eigen::Matrix2d U;
+    U << (uv[1] - uv[0]).cast<double>(), (uv[2] - uv[0]).cast<double>();
+    for (int j = 0; j < th; ++j)
+      for (int i = 0; i < tw; ++i) {
+        const Eigen::Vector2d ab = U.inverse() * (Eigen::Vector2d((i + 0.5) / tw, (j + 0.5) / th) - uv[0].cast<double>());
+        if (std::min({ab.x(), ab.y(), 1 - ab.x() - ab.y()}) < 0.1) continue;
+        const Vec2 p = corners[0] * (1 - ab.x() - ab.y()) + corners[1] * ab.x() + corners[2] * ab.y();
+        const Rgb texel = pixel(tex, i, j);
+        const Rgb want{tinted_byte(texel.r, factor[0]), tinted_byte(texel.g, factor[1]), tinted_byte(texel.b, factor[2])};
+        const Rgb got = pixel(img, static_cast<int>(std::lround(p.x() * 4 - 0.5)), static_cast<int>(std::lround(p.y() * 4 - 0.5)));
+        ++compared;
+        if (close(got, want, 3)) ++matched;
+        if (!close(got, texel, 20)) ++changed;
+      }
+    cairo_surface_destroy(img);
+  }
+  cairo_surface_destroy(tex);
+  CHECK(compared > 50);
+  CHECK(matched == compared);
+  CHECK(changed == compared);  // every checker colour has green or blue, which the factor dims visibly
+}
+
+TEST_CASE("textures: UVs outside [0, 1] repeat, mirror or clamp as the material's wrap mode says") {
+  const Mesh box = load_mesh(FLOWFOLD_SOURCE_DIR "/examples/box_textured.gltf");
+  cairo_surface_t* tex = decode_png_bytes(box.materials[0].texture_bytes);
+  const int tw = cairo_image_surface_get_width(tex), th = cairo_image_surface_get_height(tex);
+  // One face spanning u in [1, 3], v in [0, 1] (page mm: u = 1 + x / 40, v = y / 80).
+  Mesh mesh = make_cube(1.0);
+  mesh.corner_uv.assign(mesh.num_faces(), {Eigen::Vector2f(1, 0), Eigen::Vector2f(3, 0), Eigen::Vector2f(1, 1)});
+  mesh.face_material.assign(mesh.num_faces(), 0);
+  const std::array<Vec2, 3> corners = {Vec2(0, 0), Vec2(80, 0), Vec2(0, 80)};
+  for (TextureWrap wrap : {TextureWrap::repeat, TextureWrap::mirrored_repeat, TextureWrap::clamp_to_edge}) {
+    Material m = box.materials[0];
+    m.wrap_u = wrap;
+    m.wrap_v = TextureWrap::repeat;  // v stays inside [0, 1]: its mode does not matter
+    mesh.materials = {m};
+    const TexturePainter painter(mesh);
+    CHECK(painter.warnings().empty());
+    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 320, 320);
+    cairo_t* cr = cairo_create(img);
+    cairo_scale(cr, 4, 4);
+    painter.paint_face(cr, 0, corners);
+    cairo_destroy(cr);
+    int compared = 0, matched = 0;
+    for (int j = 1; j < 4; ++j)
+      for (int k = 0; k < 2 * tw; ++k) {
+        const double u = 1 + (k + 0.5) / tw, v = (j + 0.5) / th;  // texel centres of the next two tiles
+        const double x = (u - 1) * 40, y = v * 80;
+        if (x / 80 + y / 80 > 0.9) continue;
+        double s = u - std::floor(u);  // repeat
+        if (wrap == TextureWrap::mirrored_repeat && static_cast<int>(std::floor(u)) % 2 == 1) s = 1 - s;
+        if (wrap == TextureWrap::clamp_to_edge) s = 1 - 0.5 / tw;
+        const Rgb want = pixel(tex, std::min(tw - 1, static_cast<int>(s * tw)), j);
+        ++compared;
+        if (close(pixel(img, static_cast<int>(x * 4), static_cast<int>(y * 4)), want, 12)) ++matched;
+      }
+    cairo_surface_destroy(img);
+    CAPTURE(static_cast<int>(wrap));
+    CHECK(compared > 10);
+    CHECK(matched == compared);
+  }
+  cairo_surface_destroy(tex);
+}
+
+TEST_CASE("textures: KHR_texture_transform maps the UVs (glTF sample TextureTransformTest, when fetched)") {
+  const std::string root = test_models();
+  const std::string path = root + "/assimp-testmodels/root/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf";
+  if (root.empty() || !std::filesystem::exists(path)) {
+    MESSAGE("FLOWFOLD_TEST_MODELS not set or without the glTF sample: skipped");
+    return;
+  }
+  const Mesh mesh = load_mesh(path);
+  REQUIRE(mesh.has_uv());
+  // UV bounds per material; the sample's README gives the untransformed UVs: (0, 0)-(0.5, 0.5) for the
+  // offset quads, (0, 0)-(1, 1) for rotation and scale.
+  std::map<std::string, std::pair<Eigen::Vector2d, Eigen::Vector2d>> bounds;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const std::string& name = mesh.materials.at(mesh.face_material[f]).name;
+    auto [it, fresh] = bounds.try_emplace(name, Eigen::Vector2d(1e9, 1e9), Eigen::Vector2d(-1e9, -1e9));
+    for (const auto& uv : mesh.corner_uv[f])
+      it->second.first = it->second.first.cwiseMin(uv.cast<double>()), it->second.second = it->second.second.cwiseMax(uv.cast<double>());
+  }
+  auto check_bounds = [&](const std::string& name, Eigen::Vector2d lo, Eigen::Vector2d hi) {
+    CAPTURE(name);
+    REQUIRE(bounds.count(name));
+    CHECK((bounds[name].first - lo).norm() < 1e-4);
+    CHECK((bounds[name].second - hi).norm() < 1e-4);
+  };
+  check_bounds("Offset U", {0.5, 0}, {1, 0.5});
+  check_bounds("Offset V", {0, 0.5}, {0.5, 1});
+  check_bounds("Offset UV", {0.5, 0.5}, {1, 1});
+  check_bounds("Scale", {0, 0}, {1.5, 1.5});
+  // Counter-clockwise in UV space with v down: u' = cos·u + sin·v, v' = −sin·u + cos·v.
+  const double c = std::cos(0.39269908169872414), s = std::sin(0.39269908169872414);
+  check_bounds("Rotation", {0, -s}, {c + s, c});
+  CHECK(mesh.materials.at(0).wrap_u == TextureWrap::clamp_to_edge);  // the sample's sampler clamps
+}
+
+TEST_CASE("textures: a real JPEG-textured OBJ (assimp's spider) prints its texture at each face's UVs") {
+  const std::string root = test_models();
+  const std::string path = root + "/assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj";
+  if (root.empty() || !std::filesystem::exists(path)) {
+    MESSAGE("FLOWFOLD_TEST_MODELS not set or without assimp's spider: skipped");
+    return;
+  }
+  const Mesh mesh = load_mesh(path);
+  REQUIRE(mesh.has_uv());
+  int jpeg_materials = 0;
+  for (const Material& m : mesh.materials) jpeg_materials += m.texture_path.size() > 4 && m.texture_path.substr(m.texture_path.size() - 4) == ".jpg";
+  CHECK(jpeg_materials >= 3);
+  const Net net = face_pieces_net(mesh);
+  LayoutOptions lo;
+  lo.size_mode = SizeMode::Scale;
+  lo.size = 4;
+  lo.tabs = TabMode::None;
+  const Sheets sheets = layout_sheets(mesh, net, lo);
+  REQUIRE_FALSE(sheets.pages.empty());
+  const Page& page = sheets.pages[0];
+  CutterTempDir dir("spider");
+  RenderOptions ro;
+  ro.dpi = 300;
+  ro.mesh = &mesh;
+  const RenderResult r = render_sheets(sheets, load_profile("print"), dir.file("spider.png"), ro);
+  CHECK(r.warnings.empty());
+  cairo_surface_t* png = cairo_image_surface_create_from_png(dir.file("spider.png").c_str());
+  REQUIRE(cairo_surface_status(png) == CAIRO_STATUS_SUCCESS);
+  std::map<int, cairo_surface_t*> textures;
+  for (size_t m = 0; m < mesh.materials.size(); ++m) {
+    if (mesh.materials[m].texture_path.empty()) continue;
+    const std::string bytes = slurp(mesh.materials[m].texture_path);
+    DecodedImage d = decode_image(std::vector<unsigned char>(bytes.begin(), bytes.end()));
+    REQUIRE(d.surface);
+    textures[static_cast<int>(m)] = d.surface;
+  }
+  const double px = 300 / 25.4;
+  int compared = 0, matched = 0;
+  std::set<int> faces_seen;
+  for (size_t i = 0; i < page.faces.size(); ++i) {
+    const int f = page.face_mesh[i];
+    auto it = textures.find(mesh.face_material[f]);
+    if (it == textures.end()) continue;
+    cairo_surface_t* tex = it->second;
+    const int tw = cairo_image_surface_get_width(tex), th = cairo_image_surface_get_height(tex);
+    const auto& uv = mesh.corner_uv[f];
+    Eigen::Matrix2d U;
+    U << (uv[1] - uv[0]).cast<double>(), (uv[2] - uv[0]).cast<double>();
+    if (std::abs(U.determinant()) < 1e-9) continue;
+    // Texel centres inside the face (UVs may leave [0, 1]: the texel repeats).
+    Eigen::Vector2d lo_uv = uv[0].cast<double>().cwiseMin(uv[1].cast<double>()).cwiseMin(uv[2].cast<double>());
+    Eigen::Vector2d hi_uv = uv[0].cast<double>().cwiseMax(uv[1].cast<double>()).cwiseMax(uv[2].cast<double>());
+    for (int j = static_cast<int>(std::floor(lo_uv.y() * th)); j <= static_cast<int>(hi_uv.y() * th); ++j)
+      for (int k = static_cast<int>(std::floor(lo_uv.x() * tw)); k <= static_cast<int>(hi_uv.x() * tw); ++k) {
+        const Eigen::Vector2d ab = U.inverse() * (Eigen::Vector2d((k + 0.5) / tw, (j + 0.5) / th) - uv[0].cast<double>());
+        if (std::min({ab.x(), ab.y(), 1 - ab.x() - ab.y()}) < 0.15) continue;
+        const Vec2 p = page.faces[i][0] * (1 - ab.x() - ab.y()) + page.faces[i][1] * ab.x() + page.faces[i][2] * ab.y();
+        const int x = static_cast<int>(p.x() * px), y = static_cast<int>(p.y() * px);
+        // A photo texture: compare only where the print is locally flat (not on a texel edge or a printed line).
+        bool uniform = true;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) uniform = uniform && close(pixel(png, x + dx, y + dy), pixel(png, x, y), 10);
+        if (!uniform) continue;
+        const Rgb want = pixel(tex, ((k % tw) + tw) % tw, ((j % th) + th) % th);
+        ++compared;
+        faces_seen.insert(f);
+        if (close(pixel(png, x, y), want, 16)) ++matched;
+      }
+  }
+  for (auto& [m, s] : textures) cairo_surface_destroy(s);
+  cairo_surface_destroy(png);
+  CAPTURE(compared);
+  CAPTURE(matched);
+  CHECK(faces_seen.size() >= 20);
+  CHECK(compared >= 200);
+  CHECK(matched >= compared * 97 / 100);
+}
