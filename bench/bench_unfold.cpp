@@ -1,7 +1,7 @@
 // Benchmark of Tabu Unfolding (not a timed test): generated meshes at several sizes, several seeds, plain
 // Tabu (the paper's) against our defaults (fast_tabu_options) in the same run. Every reported success is a
 // net verified by check_net (brute-force overlap count, lengths, orientation, hinges).
-//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] [--variant plain|fast|fast-bottom-up|both|all]
+//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|both|all|new]
 //                [--model FILE]... (real models instead of the generated ones)
 // Prints a Markdown table: mesh, faces, variant, successes/seeds, median seconds and iterations (successes only).
 #include <algorithm>
@@ -47,6 +47,15 @@ Mesh make_case(const std::string& name, int faces) {
   std::exit(2);
 }
 
+// Variants that switch one of fast's later additions off, so each is measured against the one before.
+//   fast-v1: fast as of commit 6b3488b (greedy start + cheap_first), without skip_hopeless and root_at_partner.
+//   fast-v2: fast-v1 + skip_hopeless (exact: same moves as fast-v1).
+void apply_variant(const std::string& variant, TabuOptions& opt) {
+  if (variant == "fast-bottom-up" || variant == "fast-v1" || variant == "fast-v2") opt.root_at_partner = false;
+  if (variant == "fast-bottom-up") opt.cheap_first = false;
+  if (variant == "fast-bottom-up" || variant == "fast-v1") opt.skip_hopeless = false;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return -1.0;
   std::sort(v.begin(), v.end());
@@ -90,16 +99,17 @@ int main(int argc, char** argv) {
     } else if (a == "--variant") {
       const std::string v = next();
       variants = v == "both"  ? std::vector<std::string>{"plain", "fast"}
-                 : v == "all" ? std::vector<std::string>{"plain", "fast-bottom-up", "fast"}
+                 : v == "all" ? std::vector<std::string>{"plain", "fast-bottom-up", "fast-v1", "fast"}
+                 : v == "new" ? std::vector<std::string>{"fast-v1", "fast-v2", "fast"}
                               : std::vector<std::string>{v};
     } else {
       std::fprintf(stderr, "usage: bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] "
-                           "[--variant plain|fast|fast-bottom-up|both|all] [--model FILE]...\n");
+                           "[--variant plain|fast|fast-bottom-up|fast-v1|both|all|new] [--model FILE]...\n");
       return 2;
     }
   }
-  std::printf("| mesh | faces | variant | success | median s | median iterations | initial overlaps |\n");
-  std::printf("| --- | ---: | --- | ---: | ---: | ---: | ---: |\n");
+  std::printf("| mesh | faces | variant | success | median s | median iterations | placed / iteration | initial overlaps |\n");
+  std::printf("| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: |\n");
   std::vector<std::pair<std::string, int>> jobs;
   if (models.empty())
     for (const auto& name : meshes)
@@ -111,11 +121,11 @@ int main(int argc, char** argv) {
       const Mesh mesh = faces > 0 ? make_case(name, faces) : load_valid_mesh(name);
       const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
       for (const auto& variant : variants) {
-        std::vector<double> secs, iters, initial;
+        std::vector<double> secs, iters, initial, placed;
         int ok = 0;
         for (int seed = 1; seed <= seeds; ++seed) {
           TabuOptions opt = variant == "plain" ? TabuOptions{} : fast_tabu_options();
-          if (variant == "fast-bottom-up") opt.cheap_first = false;  // fast with the paper's climb order
+          apply_variant(variant, opt);
           opt.seed = static_cast<std::uint64_t>(seed);
           opt.time_limit = time_limit;
           if (climb >= 0) opt.climb_limit = climb;
@@ -132,10 +142,11 @@ int main(int argc, char** argv) {
             ++ok;
             secs.push_back(r.seconds);
             iters.push_back(static_cast<double>(r.iterations));
+            placed.push_back(static_cast<double>(r.faces_placed) / std::max(1L, r.iterations));
           }
         }
-        std::printf("| %s | %d | %s | %d/%d | %.3f | %.0f | %.0f |\n", name.c_str(), mesh.num_faces(), variant.c_str(),
-                    ok, seeds, median(secs), median(iters), median(initial));
+        std::printf("| %s | %d | %s | %d/%d | %.3f | %.0f | %.0f | %.0f |\n", name.c_str(), mesh.num_faces(),
+                    variant.c_str(), ok, seeds, median(secs), median(iters), median(placed), median(initial));
         std::fflush(stdout);
       }
     }

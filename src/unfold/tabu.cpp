@@ -119,6 +119,7 @@ class Solver {
     result.net.method = "tabu";
     result.overlap_free = best_total_ == 0;
     result.iterations = iterations;
+    result.faces_placed = faces_placed_;
     result.seconds = seconds_since_start(Clock::now());
     return result;
   }
@@ -181,7 +182,13 @@ class Solver {
     const int f = overlapping[rng_.below(overlapping.size())];
     const auto& comp = comp_faces_[component_[f]];
     // Reroot at a random face other than f, so f can move.
-    int r = comp[rng_.below(comp.size())];
+    int r = -1;
+    if (opt_.root_at_partner) {
+      const auto& partners = index_->partners(f);  // never f itself, always in f's piece
+      r = partners[rng_.below(partners.size())];
+    } else {
+      r = comp[rng_.below(comp.size())];
+    }
     if (r == f && comp.size() > 1) r = comp[(static_cast<size_t>(std::find(comp.begin(), comp.end(), f) - comp.begin()) + 1) % comp.size()];
     tree_->reroot(r);
     tree_->build_order(r);
@@ -221,6 +228,8 @@ class Solver {
       if (nc == 0) continue;
       const auto& side = tree_->split(v);
       const int old_cross = index_->cross_count(side.faces, in_side);
+      // delta >= -old_cross: with old_cross + best_delta <= 0 no move at v is better than the best one.
+      if (opt_.skip_hopeless && best_delta != INT_MAX && static_cast<long>(old_cross) + best_delta <= 0) continue;
       for (int ci = 0; ci < nc; ++ci) {
         const int k = cand[ci];
         // Place and count face by face, outward from the new hinge: stop as soon as the move cannot beat the
@@ -228,6 +237,7 @@ class Solver {
         const long stop_above = best_delta == INT_MAX ? LONG_MAX : static_cast<long>(old_cross) + best_delta - 1;
         long count = 0;
         tree_->place_split_until(k, placed_, [&](int g, const Corners2& c) {
+          ++faces_placed_;
           count += index_->count_one(g, c, in_side);
           return count <= stop_above;
         });
@@ -270,6 +280,7 @@ class Solver {
   std::vector<std::pair<long, int>> keyed_;
   Clock::time_point start_;
   int best_total_ = INT_MAX;
+  long faces_placed_ = 0;
   Net best_net_;
 };
 
@@ -293,6 +304,8 @@ TabuOptions fast_tabu_options() {
   o.climb_limit = 0;
   o.restart_after = 0;
   o.cheap_first = true;
+  o.skip_hopeless = true;
+  o.root_at_partner = true;
   return o;
 }
 

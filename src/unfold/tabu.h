@@ -36,6 +36,14 @@ struct TabuOptions {
   /// instead of from the face upwards; the same moves are tried, the first improving one is usually
   /// found after placing far fewer faces. false = the paper's order.
   bool cheap_first = false;
+  /// Skip a node of the climb whose side cannot beat the best move found so far: a move there changes the
+  /// count by at least −(overlaps between the two sides), so with that ≤ −best nothing there can win.
+  /// Exact: the same moves are chosen as without it (same iterations, same net), only fewer faces placed.
+  bool skip_hopeless = false;
+  /// Reroot at a random overlap partner g of the picked face f (not at a random face of the piece): then
+  /// every node of the climb from f separates f from g, so every move tried can undo that overlap, and the
+  /// climb is as long as the tree path between the two faces (usually far shorter than to a random root).
+  bool root_at_partner = false;
   ProgressCallback progress;     ///< called about 4 times a second with stage "tabu"
 };
 
@@ -49,6 +57,7 @@ struct TabuResult {
   double seconds = 0.0;
   int restarts = 0;
   int initial_overlaps = 0;      ///< of the start tree that was used
+  long faces_placed = 0;         ///< faces placed while evaluating candidate moves (the main cost; exact)
   Net net;                       ///< the best net seen (fewest overlaps); net.overlaps == overlaps
 };
 
