@@ -4,7 +4,8 @@
 //   - at fit-to-page: pages, tabs kept at full height / shrunk / dropped;
 //   - per --height (default 200): the parts each split strategy makes (bottom-up smallest-first, bottom-up
 //     largest-first, BFS chunks) and the lower bound ceil(area / page area), then the layout with
-//     --oversize split, tile and shrink: pages, pieces, tabs kept / shrunk / dropped, seconds.
+//     --oversize split, tile and shrink: pages, pieces, tabs kept / shrunk / dropped, seconds; each layout
+//     also with the first version's tab placement ("v1", TabPlacement::FirstFit) on the same net.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -33,10 +34,10 @@ void report(const char* what, const Mesh& mesh, const Net& net, const LayoutOpti
   int tiled = 0;
   for (const Page& p : s.pages) tiled += p.tiled;
   const int tabs = s.cut_pairs - s.tabs_dropped;  // --tabs one: one tab per pair unless dropped
-  std::printf("  %-8s pages %3zu (tiled %3d)  pieces %4zu  scale %8.3f  cut pairs %5d  tabs full %5d  shrunk %5d  "
-              "dropped %5d  %.2f s\n",
+  std::printf("  %-10s pages %3zu (tiled %3d)  pieces %4zu  scale %8.3f  cut pairs %5d  tabs full %5d  shrunk %5d  "
+              "dropped %5d (slits %4d)  %.2f s\n",
               what, s.pages.size(), tiled, s.pieces.size(), s.scale, s.cut_pairs, tabs - s.tabs_shrunk, s.tabs_shrunk,
-              s.tabs_dropped, t1 - t0);
+              s.tabs_dropped, s.tabs_dropped_slits, t1 - t0);
 }
 
 }  // namespace
@@ -67,6 +68,9 @@ int main(int argc, char** argv) {
     LayoutOptions o;
     o.paper = parse_paper(paper);
     report("fit", mesh, net, o);
+    o.tab_placement = TabPlacement::FirstFit;
+    report("fit v1", mesh, net, o);
+    o.tab_placement = TabPlacement::Search;
     const BoundingBox bb = bounding_box(mesh.positions);
     for (double h : heights) {
       std::printf("height %.0f mm:\n", h);
@@ -97,7 +101,10 @@ int main(int argc, char** argv) {
       for (const auto& [mode, name] : {std::pair{Oversize::Split, "split"}, std::pair{Oversize::Tile, "tile"},
                                        std::pair{Oversize::Shrink, "shrink"}}) {
         e.oversize = mode;
+        e.tab_placement = TabPlacement::Search;
         report(name, mesh, net, e);
+        e.tab_placement = TabPlacement::FirstFit;
+        report((std::string(name) + " v1").c_str(), mesh, net, e);
       }
     }
   } catch (const std::exception& ex) {

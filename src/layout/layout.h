@@ -24,6 +24,16 @@ enum class Oversize { Tile, Split, Shrink };
 
 enum class TabMode { None, One, Both, Alternate };
 
+/// How tabs are fitted between their piece and the tabs already placed.
+enum class TabPlacement {
+  /// Cut pairs with the fewest shapes clear of their piece choose first; shapes largest first: the requested
+  /// height down to `min_tab_width`, the requested side angle, then 30° and 15° (default).
+  Search,
+  /// The first version, kept as the benchmark's baseline: pairs in id order, both sides at full height, then
+  /// both at 70, 50, 35, 25 %, the requested angle only.
+  FirstFit,
+};
+
 struct LayoutOptions {
   PaperSize paper;            ///< portrait size; `landscape` swaps it
   bool landscape = false;
@@ -36,6 +46,7 @@ struct LayoutOptions {
   double tab_width = 5;       ///< tab height from its edge, mm
   double tab_angle = 45;      ///< degrees between a tab's side and its edge (clipped to the glued face's corner)
   double min_tab_width = 1;   ///< tabs shrunk below this are dropped (with a warning)
+  TabPlacement tab_placement = TabPlacement::Search;
   double flat_angle = 3;      ///< folds bending less than this (degrees) are not drawn
   double piece_gap = 3;       ///< mm between packed pieces
   std::string title;          ///< model name for the title block

@@ -100,6 +100,7 @@ struct Sheets {
   int split_cuts = 0;                ///< tree edges cut by `--oversize split` (each is one more cut pair)
   int tabs_shrunk = 0;               ///< tabs placed lower than the requested tab width to keep clear
   int tabs_dropped = 0;              ///< tabs that could not be placed without overlap (id still printed)
+  int tabs_dropped_slits = 0;        ///< of those, on slits: both sides of the cut meet at one corner on the sheet
   std::vector<std::string> warnings; ///< for the CLI to print (library code never prints)
 };
 
