@@ -1,7 +1,7 @@
 // Benchmark of Tabu Unfolding (not a timed test): generated meshes at several sizes, several seeds, plain
 // Tabu (the paper's) against our defaults (fast_tabu_options) in the same run. Every reported success is a
 // net verified by check_net (brute-force overlap count, lengths, orientation, hinges).
-//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|both|all|new]
+//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|both|all|new]
 //                [--model FILE]... (real models instead of the generated ones)
 // Prints a Markdown table: mesh, faces, variant, successes/seeds, median seconds and iterations (successes only).
 #include <algorithm>
@@ -38,6 +38,8 @@ Mesh make_case(const std::string& name, int faces) {
   if (name == "icosphere") return make_icosphere(s);
   if (name == "spiky") return make_spiky_sphere(s, 0.3, 1.0, 7);
   if (name == "bumpy") return make_bumpy_sphere(s, 0.35, 6.0);
+  if (name == "hand") return make_hand(1);      // fixed size (--faces ignored)
+  if (name == "genus4") return make_genus4_plate();
   if (name == "torus") {
     const int nu = std::max(6, static_cast<int>(std::sqrt(faces / 2.0 * 3.0)));
     const int nv = std::max(3, faces / 2 / nu);
@@ -113,7 +115,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, int>> jobs;
   if (models.empty())
     for (const auto& name : meshes)
-      for (int faces : sizes) jobs.emplace_back(name, faces);
+      for (int faces : name == "hand" || name == "genus4" ? std::vector<int>{1} : sizes) jobs.emplace_back(name, faces);
   else
     for (const auto& m : models) jobs.emplace_back(m, 0);
   for (const auto& [name, faces] : jobs) {

@@ -1,5 +1,6 @@
 #include "unfold/hard_meshes.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -7,8 +8,39 @@
 
 #include "core/random.h"
 #include "mesh/generators.h"
+#include "mesh/generators_more.h"
 
 namespace flowfold {
+
+namespace {
+
+// Taubin's λ|μ smoothing (alternating shrink and inflate steps of the umbrella operator): rounds voxel
+// staircases into smooth tubes without the shrinking of plain Laplacian smoothing. Topology is unchanged.
+void taubin_smooth(Mesh& mesh, int rounds) {
+  std::vector<std::vector<int>> ring(mesh.positions.size());
+  for (const auto& t : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      ring[t[k]].push_back(t[(k + 1) % 3]);
+      ring[t[k]].push_back(t[(k + 2) % 3]);
+    }
+  for (auto& r : ring) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  std::vector<Vec3> next(mesh.positions.size());
+  for (int i = 0; i < 2 * rounds; ++i) {
+    const double step = i % 2 == 0 ? 0.5 : -0.53;
+    for (size_t v = 0; v < ring.size(); ++v) {
+      Vec3 mean = Vec3::Zero();
+      for (int w : ring[v]) mean += mesh.positions[w];
+      next[v] = ring[v].empty() ? mesh.positions[v]
+                                : mesh.positions[v] + step * (mean / static_cast<double>(ring[v].size()) - mesh.positions[v]);
+    }
+    mesh.positions.swap(next);
+  }
+}
+
+}  // namespace
 
 Mesh make_spiky_sphere(int subdivisions, double spike_fraction, double spike_height, std::uint64_t seed) {
   Mesh mesh = make_icosphere(subdivisions);
@@ -94,6 +126,42 @@ Mesh make_grid_cube(int k) {
           mesh.add_face(c00, c11, c01);
         }
     }
+  return mesh;
+}
+
+Mesh make_hand(int scale) {
+  const int s = std::max(1, scale);
+  // Layout in voxel units at scale 1: palm x ∈ [2, 13), y ∈ [0, 12), z ∈ [0, 4); fingers 2 × 2 thick with
+  // 1-voxel gaps, forward along +y then up along +z; thumb out along −x from the palm's side, then up.
+  const int nx = 13 * s, ny = 20 * s, nz = 12 * s;
+  std::vector<char> occ(static_cast<size_t>(nx) * ny * nz, 0);
+  auto fill = [&](int x0, int x1, int y0, int y1, int z0, int z1) {
+    for (int z = z0 * s; z < z1 * s; ++z)
+      for (int y = y0 * s; y < y1 * s; ++y)
+        for (int x = x0 * s; x < x1 * s; ++x) occ[(static_cast<size_t>(z) * ny + y) * nx + x] = 1;
+  };
+  fill(2, 13, 0, 12, 0, 4);  // palm
+  for (int i = 0; i < 4; ++i) {
+    const int x0 = 2 + 3 * i, len = i == 0 || i == 3 ? 6 : 8, up = i == 0 || i == 3 ? 7 : 10;
+    fill(x0, x0 + 2, 12, 12 + len, 0, 2);                      // forward
+    fill(x0, x0 + 2, 12 + len - 2, 12 + len, 2, 2 + up);       // bent up
+  }
+  fill(0, 2, 3, 5, 0, 2);  // thumb, sideways
+  fill(0, 2, 3, 5, 2, 9);  // and up, along the palm's side
+  Mesh mesh = make_voxel_surface(nx, ny, nz, occ);
+  taubin_smooth(mesh, 10 * s);
+  return mesh;
+}
+
+Mesh make_genus4_plate() {
+  const int nx = 20, ny = 7, nz = 3;
+  std::vector<char> occ(static_cast<size_t>(nx) * ny * nz, 1);
+  for (int h = 0; h < 4; ++h)
+    for (int z = 0; z < nz; ++z)
+      for (int y = 2; y < 5; ++y)
+        for (int x = 2 + 4 * h; x < 5 + 4 * h; ++x) occ[(static_cast<size_t>(z) * ny + y) * nx + x] = 0;
+  Mesh mesh = make_voxel_surface(nx, ny, nz, occ);
+  taubin_smooth(mesh, 10);
   return mesh;
 }
 

@@ -28,4 +28,14 @@ Mesh make_pillow(int nx, int ny);
 /// degenerate way (coincident faces, shared corners, collinear edges).
 Mesh make_grid_cube(int k);
 
+/// A hand-like limb mesh: a palm slab with four fingers that run forward and bend upwards and a thumb that
+/// runs sideways and bends up, built from voxels (`scale` voxels per unit; 1 gives about 2 600 faces) and
+/// Taubin-smoothed into round tubes. Closed, genus 0, outward. Long thin bent tubes are what makes nets of
+/// limbs overlap.
+Mesh make_hand(int scale = 1);
+
+/// A genus-4 plate: a 20 × 7 × 3 voxel slab with four 3 × 3 holes in a row, Taubin-smoothed (about 1 000
+/// faces). Closed, outward.
+Mesh make_genus4_plate();
+
 }  // namespace flowfold

@@ -2,6 +2,7 @@
 
 #include "mesh/generators.h"
 #include "mesh/topology.h"
+#include "mesh/validate.h"
 #include "unfold/hard_meshes.h"
 #include "unfold/initial_tree.h"
 #include "unfold/net_check.h"
@@ -109,4 +110,25 @@ TEST_CASE("segment_net cuts an overlapping net into overlap-free pieces along it
   const NetCheck check = check_net(mesh, topo, seg);
   CHECK(check.ok);
   CHECK(check.overlaps == 0);
+}
+
+TEST_CASE("hard meshes: the hand is a closed genus-0 limb mesh, the plate a closed genus-4 surface") {
+  struct Want {
+    std::string name;
+    Mesh mesh;
+    int genus, min_faces, max_faces;
+  };
+  for (auto& [name, mesh, genus, min_faces, max_faces] :
+       {Want{"hand", make_hand(1), 0, 2000, 3000}, Want{"genus4", make_genus4_plate(), 4, 900, 1200}}) {
+    INFO(name);
+    Mesh m = mesh;
+    const MeshReport report = validate_mesh(m);
+    CHECK(report.unfoldable());
+    CHECK(report.flipped_faces == 0);  // outward as built
+    CHECK(report.boundary_edges == 0);
+    REQUIRE(report.components.size() == 1);
+    CHECK(report.components[0].genus == genus);
+    CHECK(mesh.num_faces() >= min_faces);
+    CHECK(mesh.num_faces() <= max_faces);
+  }
 }
