@@ -402,3 +402,36 @@ TEST_CASE("layout is deterministic") {
     for (size_t i = 0; i < a.pages[p].cuts.size(); ++i) CHECK(a.pages[p].cuts[i].a == b.pages[p].cuts[i].a);
   }
 }
+
+TEST_CASE("tab placement: both strategies keep tabs clear, printable and no steeper than asked; counts add up") {
+  const Mesh m = make_ellipsoid(2, 1.0, 1.6, 0.8);
+  const Net net = tabu_net(m);
+  REQUIRE(net.overlaps == 0);
+  for (TabPlacement placement : {TabPlacement::Search, TabPlacement::FirstFit}) {
+    LayoutOptions o;  // fit to one page: dense, many tabs do not fit at full size
+    o.tab_placement = placement;
+    const Sheets s = layout_sheets(m, net, o);
+    check_sheets_valid(s);
+    int tabs = 0;
+    for (const Page& page : s.pages)
+      for (const Tab& t : page.tabs) {
+        ++tabs;
+        const Vec2 a = t.polygon[0], b = t.polygon[1];
+        const Vec2 u = (b - a).normalized();
+        double h = 0;
+        for (size_t i = 2; i < t.polygon.size(); ++i) h = std::max(h, std::abs(u.x() * (t.polygon[i] - a).y() - u.y() * (t.polygon[i] - a).x()));
+        CHECK(h >= o.min_tab_width - 1e-9);
+        CHECK(h <= o.tab_width + 1e-9);
+        // The sides leave the base at no more than the tab angle.
+        const Vec2 first_side = t.polygon.back() - a, last_side = t.polygon[2] - b;
+        const double ang_a = std::atan2(std::abs(u.x() * first_side.y() - u.y() * first_side.x()), u.dot(first_side));
+        const double ang_b = std::atan2(std::abs(u.x() * last_side.y() - u.y() * last_side.x()), -u.dot(last_side));
+        CHECK(ang_a * 180 / 3.14159265358979 <= o.tab_angle + 1e-6);
+        CHECK(ang_b * 180 / 3.14159265358979 <= o.tab_angle + 1e-6);
+      }
+    CHECK(tabs + s.tabs_dropped == s.cut_pairs);
+    CHECK(s.tabs_shrunk <= tabs);
+    CHECK(s.tabs_dropped_slits <= s.tabs_dropped);
+    if (s.tabs_dropped > 0) CHECK_FALSE(s.warnings.empty());
+  }
+}
