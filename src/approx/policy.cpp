@@ -4,7 +4,10 @@
 #include <chrono>
 
 #include "approx/approximate.h"
+#include "approx/hausdorff.h"
+#include "approx/sub_mesh.h"
 #include "core/error.h"
+#include "unfold/overlap_index.h"
 #include "unfold/segment.h"
 #include "unfold/tabu.h"
 
@@ -70,6 +73,108 @@ bool try_flow(const Mesh& mesh, const Topology& topo, FlowKind kind, const Unfol
   return true;
 }
 
+// The pieces of `net` (indices into net.pieces) with at least one overlap left, in order.
+std::vector<int> pieces_with_overlaps(const Mesh& mesh, const Net& net) {
+  std::vector<int> piece_of(net.num_faces(), -1), faces;
+  for (int k = 0; k < static_cast<int>(net.pieces.size()); ++k)
+    for (int f : net.pieces[k].faces) {
+      piece_of[f] = k;
+      faces.push_back(f);
+    }
+  const OverlapIndex index(faces, net.corners, piece_of, mean_edge_length(mesh) * net.scale);
+  std::vector<char> overlapping(net.pieces.size(), 0);
+  for (int f : index.overlapping_faces()) overlapping[piece_of[f]] = 1;
+  std::vector<int> out;
+  for (int k = 0; k < static_cast<int>(net.pieces.size()); ++k)
+    if (overlapping[k]) out.push_back(k);
+  return out;
+}
+
+// The flows of `auto` on one piece, closest first: the first exact net, else the smallest Hausdorff distance.
+bool best_approximation(const Mesh& mesh, const Topology& topo, const UnfoldPolicyOptions& options, double budget,
+                        UnfoldOutcome& best, std::vector<std::string>& notes, long& iterations) {
+  const auto t0 = Clock::now();
+  const bool timed = options.approx_time_limit > 0.0;
+  bool have_best = false;
+  for (FlowKind kind : auto_flow_order()) {
+    const double left = timed ? budget - seconds_since(t0) : 0.0;
+    if (timed && left <= 0.0) break;
+    UnfoldOutcome attempt;
+    const bool found = try_flow(mesh, topo, kind, options, left, true, attempt);
+    notes.insert(notes.end(), attempt.notes.begin(), attempt.notes.end());
+    iterations += attempt.iterations;
+    if (!found) continue;
+    if (!have_best || attempt.hausdorff < best.hausdorff) {
+      best = std::move(attempt);
+      have_best = true;
+    }
+    if (!best.approximated) break;
+  }
+  return have_best;
+}
+
+// Each piece Tabu left with overlaps goes through the approximation routes on its own (a flow that needs a
+// closed surface can run on a closed piece even when the model has open parts, and the solved pieces keep
+// their exact nets); a piece no route unfolds is segmented. The approximation budget is shared out evenly
+// over the pieces still to do.
+UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, const UnfoldPolicyOptions& options,
+                                        std::vector<std::string>& notes) {
+  UnfoldOutcome out;
+  out.net = tabu_net;
+  if (out.net.positions.empty()) out.net.positions = mesh.positions;
+  const std::vector<int> failing = pieces_with_overlaps(mesh, tabu_net);
+  const bool timed = options.approx_time_limit > 0.0;
+  const auto t0 = Clock::now();
+  bool segmented = false;
+  int approximated_pieces = 0;
+  double worst = -1.0;
+  for (std::size_t k = 0; k < failing.size(); ++k) {
+    const int piece = failing[k];
+    const std::string label = failing.size() > 1 || tabu_net.pieces.size() > 1
+                                  ? "piece " + std::to_string(piece + 1) + " (" +
+                                        std::to_string(tabu_net.pieces[piece].faces.size()) + " faces): "
+                                  : "";
+    const SubMesh sub = extract_faces(mesh, tabu_net.pieces[piece].faces);
+    const Topology sub_topo = build_topology(sub.mesh.num_vertices(), sub.mesh.faces);
+    const double budget = timed ? (options.approx_time_limit - seconds_since(t0)) / double(failing.size() - k) : 0.0;
+    UnfoldOutcome best;
+    std::vector<std::string> piece_notes;
+    const bool found = (!timed || budget > 0.0) &&
+                       best_approximation(sub.mesh, sub_topo, options, budget, best, piece_notes, out.iterations);
+    for (const std::string& note : piece_notes) notes.push_back(label + note);
+    if (!found) {
+      const Net pieces = segment_net(sub.mesh, sub_topo, restrict_net(tabu_net, sub));
+      merge_piece_net(out.net, piece, sub, pieces);
+      notes.push_back(label + "segmented into " + std::to_string(pieces.pieces.size()) + " pieces");
+      segmented = true;
+      continue;
+    }
+    merge_piece_net(out.net, piece, sub, best.net);
+    out.accumulated_overlaps += best.accumulated_overlaps;
+    approximated_pieces += best.approximated;
+    if (best.hausdorff > worst) {  // the summary names the route of the piece that moved most
+      worst = best.hausdorff;
+      out.flow = best.flow;
+      out.step = best.step;
+      out.steps = best.steps;
+      out.hausdorff = best.hausdorff;
+      out.net.method = best.net.method;
+      out.net.approximation = best.net.approximation;
+    }
+  }
+  out.overlap_free = true;
+  out.net.overlaps = 0;
+  out.approximated = approximated_pieces > 0;
+  out.net.approximated = out.approximated;
+  if (out.approximated && tabu_net.pieces.size() > 1) {
+    // The distance of the whole approximated model to the input, not of one piece to its own.
+    out.hausdorff = relative_hausdorff(mesh.positions, mesh.faces, out.net.positions, mesh.faces);
+    out.net.approximation.hausdorff = out.hausdorff;
+  }
+  if (segmented) out.net.method = "segmentation";
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& unfold_methods() {
@@ -101,41 +206,18 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
   out.notes.push_back("tabu: " + std::to_string(out.net.overlaps) + " overlaps left after " +
                       std::to_string(out.iterations) + " iterations");
   const Net tabu_net = out.net;
-
-  if (!options.exact) {
-    // Approximations, closest first: stop at an exact net, else keep the smallest Hausdorff distance.
-    const auto t_approx = Clock::now();
-    const bool timed = options.approx_time_limit > 0.0;
-    UnfoldOutcome best;
-    bool have_best = false;
-    for (FlowKind kind : auto_flow_order()) {
-      const double left = timed ? options.approx_time_limit - seconds_since(t_approx) : 0.0;
-      if (timed && left <= 0.0) break;
-      UnfoldOutcome attempt;
-      const bool found = try_flow(mesh, topo, kind, options, left, true, attempt);
-      out.notes.insert(out.notes.end(), attempt.notes.begin(), attempt.notes.end());
-      out.iterations += attempt.iterations;
-      if (!found) continue;
-      if (!have_best || attempt.hausdorff < best.hausdorff) {
-        best = std::move(attempt);
-        have_best = true;
-      }
-      if (!best.approximated) break;
-    }
-    if (have_best) {
-      best.notes = std::move(out.notes);
-      best.iterations = out.iterations;
-      best.seconds = seconds_since(t0);
-      return best;
-    }
+  if (options.exact) {  // segmentation: always buildable
+    out.net = segment_net(mesh, topo, tabu_net);
+    out.overlap_free = true;
+    out.notes.push_back("segmented into " + std::to_string(out.net.pieces.size()) + " pieces");
+    out.seconds = seconds_since(t0);
+    return out;
   }
-
-  // Segmentation: always buildable.
-  out.net = segment_net(mesh, topo, tabu_net);
-  out.overlap_free = true;
-  out.notes.push_back("segmented into " + std::to_string(out.net.pieces.size()) + " pieces");
-  out.seconds = seconds_since(t0);
-  return out;
+  UnfoldOutcome best = approximate_failed_pieces(mesh, tabu_net, options, out.notes);
+  best.notes = std::move(out.notes);
+  best.iterations += out.iterations;
+  best.seconds = seconds_since(t0);
+  return best;
 }
 
 }  // namespace flowfold

@@ -2,6 +2,7 @@
 
 #include "approx/policy.h"
 #include "core/error.h"
+#include "approx/hausdorff.h"
 #include "mesh/generators.h"
 #include "unfold/hard_meshes.h"
 #include "net_asserts.h"
@@ -83,4 +84,53 @@ TEST_CASE("an unknown method is a usage error; a genus-0 flow on a torus is a to
   CHECK_THROWS_AS(unfold_mesh(torus, topo, options), UsageError);
   options.method = "cmcf";
   CHECK_THROWS_AS(unfold_mesh(torus, topo, options), TopologyError);
+}
+
+namespace {
+Mesh side_by_side(const Mesh& a, Mesh b, const Vec3& offset) {
+  Mesh out = a;
+  const int nv = out.num_vertices();
+  for (const Vec3& p : b.positions) out.positions.push_back(p + offset);
+  for (const Triangle& t : b.faces) out.add_face(t[0] + nv, t[1] + nv, t[2] + nv);
+  return out;
+}
+}  // namespace
+
+TEST_CASE("auto approximates only the piece Tabu failed on; the open piece keeps its exact net") {
+  // An open cylinder (Tabu unfolds it) beside the spiked tetrahedron (Tabu does not): on the whole model CCF2
+  // could not run (open surface); per piece it runs on the closed spiked tetrahedron.
+  const Mesh mesh = side_by_side(make_open_cylinder(0.5, 1.0, 12, 3), make_spiked_tetrahedron(2.0), {6, 0, 0});
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  UnfoldPolicyOptions options;
+  options.tabu.time_limit = 0;
+  options.tabu.max_iterations = 2000;
+  options.approx_time_limit = 0;
+  options.step_max_iterations = 1500;
+  options.method = "tabu";
+  const UnfoldOutcome tabu = unfold_mesh(mesh, topo, options);
+  REQUIRE_FALSE(tabu.overlap_free);
+  REQUIRE(tabu.net.pieces.size() == 2);
+  options.method = "auto";
+  const UnfoldOutcome r = unfold_mesh(mesh, topo, options);
+  REQUIRE(r.overlap_free);
+  CHECK(r.approximated);
+  check_is_net_of_its_shape(mesh, topo, r.net);
+  // The cylinder (piece 1, vertices and faces first): the very same net and positions as Tabu's.
+  const int cylinder_faces = 12 * 3 * 2;
+  for (int f = 0; f < cylinder_faces; ++f) {
+    CHECK(r.net.parent[f] == tabu.net.parent[f]);
+    CHECK(r.net.corners[f] == tabu.net.corners[f]);
+    for (int v : mesh.faces[f]) CHECK(r.net.positions[v] == mesh.positions[v]);
+  }
+  bool ccf2_ran_on_piece = false;
+  for (const std::string& note : r.notes) {
+    INFO(note);
+    CHECK(note.find("needs a closed surface") == std::string::npos);
+    if (note.rfind("piece 2", 0) == 0 && note.find("ccf2") != std::string::npos) ccf2_ran_on_piece = true;
+  }
+  CHECK(ccf2_ran_on_piece);
+  // The distance reported is the whole model's to the input.
+  CHECK(r.hausdorff > 0.0);
+  CHECK(r.hausdorff == doctest::Approx(relative_hausdorff(mesh.positions, mesh.faces, r.net.positions, mesh.faces)));
+  CHECK(r.net.approximation.hausdorff == r.hausdorff);
 }

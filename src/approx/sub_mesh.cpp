@@ -1,0 +1,94 @@
+#include "approx/sub_mesh.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace flowfold {
+
+SubMesh extract_faces(const Mesh& mesh, std::vector<int> faces) {
+  std::sort(faces.begin(), faces.end());
+  SubMesh sub;
+  sub.face = faces;
+  std::vector<int> local(mesh.num_vertices(), -1);
+  for (int f : faces)
+    for (int v : mesh.faces[f]) local[v] = 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (local[v] == 0) {
+      local[v] = static_cast<int>(sub.vertex.size());
+      sub.vertex.push_back(v);
+    }
+  Mesh& m = sub.mesh;
+  m.materials = mesh.materials;
+  m.source_path = mesh.source_path;
+  m.positions.reserve(sub.vertex.size());
+  for (int v : sub.vertex) m.positions.push_back(mesh.positions[v]);
+  for (int f : faces) {
+    const Triangle& t = mesh.faces[f];
+    m.faces.push_back({local[t[0]], local[t[1]], local[t[2]]});
+    m.face_id.push_back(mesh.face_id[f]);
+    m.face_polygon.push_back(f < static_cast<int>(mesh.face_polygon.size()) ? mesh.face_polygon[f] : f);
+    m.face_material.push_back(f < static_cast<int>(mesh.face_material.size()) ? mesh.face_material[f] : -1);
+    if (mesh.has_uv()) m.corner_uv.push_back(mesh.corner_uv[f]);
+  }
+  return sub;
+}
+
+namespace {
+
+// Whole-mesh face -> sub-mesh face (-1 outside).
+std::vector<int> local_faces(int num_faces, const SubMesh& sub) {
+  std::vector<int> local(num_faces, -1);
+  for (int i = 0; i < static_cast<int>(sub.face.size()); ++i) local[sub.face[i]] = i;
+  return local;
+}
+
+}  // namespace
+
+Net restrict_net(const Net& net, const SubMesh& sub) {
+  const std::vector<int> local = local_faces(net.num_faces(), sub);
+  Net out;
+  out.scale = net.scale;
+  out.method = net.method;
+  out.positions = sub.mesh.positions;
+  if (!net.positions.empty())
+    for (std::size_t i = 0; i < sub.vertex.size(); ++i) out.positions[i] = net.positions[sub.vertex[i]];
+  NetPiece piece;
+  for (int f : sub.face) {
+    const int p = net.parent[f];
+    if (p >= 0 && local[p] < 0) throw std::invalid_argument("restrict_net: the faces are not one piece of the net");
+    out.parent.push_back(p < 0 ? -1 : local[p]);
+    out.corners.push_back(net.corners[f]);
+    if (p < 0) {
+      if (piece.root >= 0) throw std::invalid_argument("restrict_net: the faces are not one piece of the net");
+      piece.root = local[f];
+    }
+  }
+  // Parents before children: the whole net's piece order, restricted.
+  for (const NetPiece& whole : net.pieces)
+    for (int f : whole.faces)
+      if (local[f] >= 0) piece.faces.push_back(local[f]);
+  out.pieces.push_back(std::move(piece));
+  return out;
+}
+
+void merge_piece_net(Net& net, int piece, const SubMesh& sub, const Net& piece_net) {
+  if (piece_net.scale != net.scale) throw std::invalid_argument("merge_piece_net: the nets differ in scale");
+  if (net.positions.empty()) throw std::invalid_argument("merge_piece_net: the net has no positions");
+  for (int i = 0; i < static_cast<int>(sub.face.size()); ++i) {
+    const int f = sub.face[i];
+    const int p = piece_net.parent[i];
+    net.parent[f] = p < 0 ? -1 : sub.face[p];
+    net.corners[f] = piece_net.corners[i];
+  }
+  for (int i = 0; i < static_cast<int>(sub.vertex.size()); ++i) net.positions[sub.vertex[i]] = piece_net.positions[i];
+  auto to_whole = [&](const NetPiece& p) {
+    NetPiece w;
+    w.root = sub.face[p.root];
+    for (int f : p.faces) w.faces.push_back(sub.face[f]);
+    return w;
+  };
+  net.pieces[piece] = to_whole(piece_net.pieces.front());
+  for (std::size_t k = 1; k < piece_net.pieces.size(); ++k) net.pieces.push_back(to_whole(piece_net.pieces[k]));
+}
+
+}  // namespace flowfold
