@@ -50,10 +50,14 @@ Mesh make_case(const std::string& name, int faces) {
 }
 
 // Variants that switch one of fast's later additions off, so each is measured against the one before.
-//   fast-v1: fast as of commit 6b3488b (greedy start + cheap_first), without skip_hopeless and root_at_partner.
-//   fast-v2: fast-v1 + skip_hopeless (exact: same moves as fast-v1).
+//   fast-v1: fast as of commit 6b3488b (greedy start + cheap_first), rebuilding the preorder every iteration.
+//   fast-v2: fast-v1 + skip_hopeless + root_at_partner (commit e24d3b1), still rebuilding the preorder.
+//   fast:    fast-v2 without the O(n) preorder rebuild (same moves as fast-v2).
+// plain-order: plain rebuilding the preorder (plain as of commit 6b3488b; same moves as plain).
 void apply_variant(const std::string& variant, TabuOptions& opt) {
-  if (variant == "fast-bottom-up" || variant == "fast-v1" || variant == "fast-v2") opt.root_at_partner = false;
+  if (variant == "fast-bottom-up" || variant == "fast-v1" || variant == "fast-v2" || variant == "plain-order")
+    opt.rebuild_order = true;
+  if (variant == "fast-bottom-up" || variant == "fast-v1") opt.root_at_partner = false;
   if (variant == "fast-bottom-up") opt.cheap_first = false;
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.skip_hopeless = false;
 }
@@ -103,6 +107,7 @@ int main(int argc, char** argv) {
       variants = v == "both"  ? std::vector<std::string>{"plain", "fast"}
                  : v == "all" ? std::vector<std::string>{"plain", "fast-bottom-up", "fast-v1", "fast"}
                  : v == "new" ? std::vector<std::string>{"fast-v1", "fast-v2", "fast"}
+                 : v == "order" ? std::vector<std::string>{"fast-v2", "fast"}
                               : std::vector<std::string>{v};
     } else {
       std::fprintf(stderr, "usage: bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] "
@@ -126,7 +131,7 @@ int main(int argc, char** argv) {
         std::vector<double> secs, iters, initial, placed;
         int ok = 0;
         for (int seed = 1; seed <= seeds; ++seed) {
-          TabuOptions opt = variant == "plain" ? TabuOptions{} : fast_tabu_options();
+          TabuOptions opt = variant == "plain" || variant == "plain-order" ? TabuOptions{} : fast_tabu_options();
           apply_variant(variant, opt);
           opt.seed = static_cast<std::uint64_t>(seed);
           opt.time_limit = time_limit;

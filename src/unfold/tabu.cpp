@@ -191,7 +191,7 @@ class Solver {
     }
     if (r == f && comp.size() > 1) r = comp[(static_cast<size_t>(std::find(comp.begin(), comp.end(), f) - comp.begin()) + 1) % comp.size()];
     tree_->reroot(r);
-    tree_->build_order(r);
+    if (opt_.rebuild_order) tree_->build_order(r);
 
     int best_delta = INT_MAX, best_v = -1, best_k = -1;
     int blocked = 0;
@@ -214,11 +214,17 @@ class Solver {
       for (size_t i = 0; i < path_.size(); ++i) path_[i] = keyed_[i].second;
     }
     for (int v : path_) {
-      // Candidates first (O(1) each): a split costs the smaller side, so only split where a move exists.
+      // Cut edges first (O(1) each): a split costs the smaller side, so only split where a move may exist;
+      // the split's marks then tell which neighbours lie in v's subtree.
+      int open[3], no = 0;
+      for (int k = 0; k < 3; ++k)
+        if (topo_.neighbor[v][k] >= 0 && !tree_->is_hinge(v, k)) open[no++] = k;
+      if (no == 0) continue;
+      const auto& side = tree_->split(v);
       int cand[3], nc = 0;
-      for (int k = 0; k < 3; ++k) {
-        const int q = topo_.neighbor[v][k];
-        if (q < 0 || tree_->is_hinge(v, k) || tree_->in_subtree(q, v)) continue;
+      for (int i = 0; i < no; ++i) {
+        const int k = open[i], q = topo_.neighbor[v][k];
+        if (tree_->in_subtree_of_split(q)) continue;
         if (tabu_.contains(v, q)) {
           ++blocked;
           continue;
@@ -226,7 +232,6 @@ class Solver {
         cand[nc++] = k;
       }
       if (nc == 0) continue;
-      const auto& side = tree_->split(v);
       const int old_cross = index_->cross_count(side.faces, in_side);
       // delta >= -old_cross: with old_cross + best_delta <= 0 no move at v is better than the best one.
       if (opt_.skip_hopeless && best_delta != INT_MAX && static_cast<long>(old_cross) + best_delta <= 0) continue;

@@ -44,6 +44,9 @@ struct TabuOptions {
   /// every node of the climb from f separates f from g, so every move tried can undo that overlap, and the
   /// climb is as long as the tree path between the two faces (usually far shorter than to a random root).
   bool root_at_partner = false;
+  /// Rebuild the piece's preorder after every reroot (O(n) per iteration), as before subtree sizes were
+  /// kept up to date; the same moves either way, so this is only there to measure the difference.
+  bool rebuild_order = false;
   ProgressCallback progress;     ///< called about 4 times a second with stage "tabu"
 };
 

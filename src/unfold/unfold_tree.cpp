@@ -19,6 +19,16 @@ UnfoldTree::UnfoldTree(const Mesh& mesh, const Topology& topo, const std::vector
     hinge_[parent_[f]][topo.neighbor_edge[f][k]] = 1;
   }
   corners_ = net.corners;
+  // Sizes and pieces from the net's pieces (parents first, so a reverse sweep sees children first).
+  size_.assign(n, 1);
+  piece_.assign(n, -1);
+  for (const NetPiece& piece : net.pieces) {
+    const int id = static_cast<int>(piece_faces_.size());
+    piece_faces_.push_back(static_cast<int>(piece.faces.size()));
+    for (int f : piece.faces) piece_[f] = id;
+    for (auto it = piece.faces.rbegin(); it != piece.faces.rend(); ++it)
+      if (parent_[*it] >= 0) size_[parent_[*it]] += size_[*it];
+  }
   mark_.assign(n, 0);
   visit_.assign(n, 0);
   pos_.assign(n, -1);
@@ -58,13 +68,18 @@ bool UnfoldTree::in_subtree(int q, int v) const {
 
 void UnfoldTree::reroot(int r) {
   order_valid_ = false;
-  // Walk r → root, turning each link around: the old parent becomes the child.
-  int cur = r, new_parent = -1, new_edge = -1;
+  // Walk r → root, turning each link around: the old parent becomes the child, and its new subtree is
+  // everything but the old subtree of the face below it.
+  const int total = piece_size(r);
+  int cur = r, new_parent = -1, new_edge = -1, below = 0;
   while (cur >= 0) {
     const int old_parent = parent_[cur];
     const int old_edge = parent_edge_[cur];
     parent_[cur] = new_parent;
     parent_edge_[cur] = new_edge;
+    const int old_size = size_[cur];
+    size_[cur] = total - below;
+    below = old_size;
     if (old_parent < 0) break;
     new_parent = cur;
     new_edge = topo_.neighbor_edge[cur][old_edge];  // the hinge seen from the old parent
@@ -99,29 +114,44 @@ const UnfoldTree::Split& UnfoldTree::split(int v) {
     }
     return split_;
   }
-  // Two tree walks in lockstep, one into v's subtree and one into the rest; the first to finish is the
-  // smaller side, found in time proportional to it. Each entry is (face, edge it was entered by).
-  std::vector<std::array<int, 2>> qa{{v, parent_edge_[v]}}, qb{{p, topo_.neighbor_edge[v][parent_edge_[v]]}};
-  size_t ha = 0, hb = 0;
-  auto expand = [&](std::vector<std::array<int, 2>>& q, size_t& h) {
-    const auto [f, entry] = q[h++];
-    for (int k = 0; k < 3; ++k)
-      if (k != entry && hinge_[f][k]) q.push_back({topo_.neighbor[f][k], topo_.neighbor_edge[f][k]});
-  };
-  while (ha < qa.size() && hb < qb.size()) {
-    expand(qa, ha);
-    expand(qb, hb);
-  }
-  const bool a_done = ha == qa.size();
-  // Finish whichever walk is done (it may still have entries when both ended in the same round).
-  auto& q = a_done ? qa : qb;
-  split_.moves_subtree = a_done;
-  for (const auto& e : q) {
-    mark_[e[0]] = stamp_;
-    pos_[e[0]] = static_cast<int>(split_.faces.size());
-    split_.faces.push_back(e[0]);
+  // The sizes say which side is smaller; walk that side only, in the order the preorder would give.
+  split_.moves_subtree = size_[v] <= piece_size(v) - size_[v];
+  if (split_.moves_subtree) {
+    collect_preorder(v, -1);
+  } else {
+    int root = p;
+    while (parent_[root] >= 0) root = parent_[root];
+    collect_preorder(root, v);
   }
   return split_;
+}
+
+void UnfoldTree::collect_preorder(int f, int skip) {
+  auto take = [&](int g) {
+    mark_[g] = stamp_;
+    pos_[g] = static_cast<int>(split_.faces.size());
+    split_.faces.push_back(g);
+  };
+  stack_.clear();
+  stack_.push_back({f, 0});
+  take(f);
+  while (!stack_.empty()) {
+    auto& [g, k] = stack_.back();
+    if (k == 3) {
+      stack_.pop_back();
+      continue;
+    }
+    const int j = k++;
+    if (!hinge_[g][j] || j == parent_edge_[g]) continue;
+    const int c = topo_.neighbor[g][j];
+    if (c == skip) continue;
+    take(c);
+    stack_.push_back({c, 0});
+  }
+}
+
+void UnfoldTree::add_size_upwards(int f, int delta) {
+  for (; f >= 0; f = parent_[f]) size_[f] += delta;
 }
 
 bool UnfoldTree::place_side_from(int start, int start_edge, const Corners2& anchor, std::vector<Corners2>& out,
@@ -178,8 +208,10 @@ void UnfoldTree::commit_split(int k, const std::vector<Corners2>& placed) {
   order_valid_ = false;
   const int v = split_.v;
   // v moves under q whichever side was re-placed: q is outside v's subtree, so the links stay a tree.
+  add_size_upwards(parent_[v], -size_[v]);
   unlink(v);
   link(v, k);
+  add_size_upwards(parent_[v], size_[v]);
   for (size_t i = 0; i < split_.faces.size(); ++i) corners_[split_.faces[i]] = placed[i];
 }
 

@@ -33,24 +33,32 @@ class UnfoldTree {
   /// Makes r the root of its piece by reversing the parent links on its path; no face moves. O(depth of r).
   void reroot(int r);
 
+  /// Faces in f's subtree (f included), kept up to date by reroot and moves in O(depth).
+  int subtree_size(int f) const { return size_[f]; }
+  /// Faces in f's piece.
+  int piece_size(int f) const { return piece_faces_[piece_[f]]; }
+
   /// Preorder of r's piece from r (call after reroot(r)): until the next change of the tree, `in_subtree`
-  /// and `split` answer from it in O(1) and O(|side|) without walking the tree. O(piece).
+  /// answers from it in O(1) and `split` reads the side off it. O(piece). Optional: split and split_size
+  /// give the same answers without it (from the subtree sizes, in O(|side|) and O(1)).
   void build_order(int r);
   /// Whether q lies in v's subtree (q == v included). O(1) with a current order, else O(depth of q).
   bool in_subtree(int q, int v) const;
 
-  /// The smaller side of cutting v from its parent, and whether it is v's subtree (`moves_subtree`) or
-  /// the rest of the piece. Faces are marked so `in_side` answers in O(1) until the next split. O(|side|).
+  /// The smaller side of cutting v from its parent (v's subtree on a tie), and whether it is v's subtree
+  /// (`moves_subtree`) or the rest of the piece. Faces come in preorder (children in edge order; the rest
+  /// from the root, skipping v's subtree). Faces are marked so `in_side` answers in O(1) until the next
+  /// split. O(|side|), plus O(depth of v) for the rest.
   struct Split {
     int v = -1;
     bool moves_subtree = true;
     std::vector<int> faces;
   };
   const Split& split(int v);
-  /// |split(v).faces| without splitting, O(1) from a current order (v in it, not a root); else -1.
+  /// |split(v).faces| without splitting, O(1); -1 at a root.
   int split_size(int v) const {
-    if (parent_[v] < 0 || !in_order(v)) return -1;
-    const int sub = tout_[v] - tin_[v], rest = static_cast<int>(preorder_.size()) - sub;
+    if (parent_[v] < 0) return -1;
+    const int sub = size_[v], rest = piece_size(v) - sub;
     return sub <= rest ? sub : rest;
   }
   bool in_side(int f) const { return mark_[f] == stamp_; }
@@ -84,6 +92,10 @@ class UnfoldTree {
                        const std::function<bool(int, const Corners2&)>* visit) const;
   void unlink(int v);
   void link(int v, int k);
+  // Appends the preorder of f's subtree to split_, skipping the subtree of `skip` (-1: none).
+  void collect_preorder(int f, int skip);
+  // Adds `delta` to the subtree sizes of f and its ancestors.
+  void add_size_upwards(int f, int delta);
 
   const Mesh& mesh_;
   const Topology& topo_;
@@ -91,7 +103,11 @@ class UnfoldTree {
   std::vector<int> parent_edge_;
   std::vector<std::array<char, 3>> hinge_;
   std::vector<Corners2> corners_;
+  std::vector<int> size_;         // subtree size per face under the current roots
+  std::vector<int> piece_;        // piece id per face (dual components; moves stay inside a piece)
+  std::vector<int> piece_faces_;  // faces per piece
   std::vector<int> tin_, tout_, preorder_;
+  std::vector<std::array<int, 2>> stack_;
   bool order_valid_ = false;
   // Scratch for split (mutable for place_split's traversal order).
   std::vector<unsigned> mark_;

@@ -1,0 +1,91 @@
+#include <doctest/doctest.h>
+
+#include <vector>
+
+#include "core/random.h"
+#include "mesh/generators.h"
+#include "mesh/topology.h"
+#include "unfold/hard_meshes.h"
+#include "unfold/initial_tree.h"
+#include "unfold/unfold_tree.h"
+
+using namespace flowfold;
+
+namespace {
+
+// Fresh subtree sizes and pieces from the parent links alone (no use of the tree's own bookkeeping).
+void fresh_sizes(const std::vector<int>& parent, std::vector<int>& size, std::vector<int>& root_of) {
+  const int n = static_cast<int>(parent.size());
+  size.assign(n, 0);
+  root_of.assign(n, -1);
+  for (int f = 0; f < n; ++f) {
+    int last = f;
+    for (int g = f; g >= 0; g = parent[g]) {
+      ++size[g];  // f lies in the subtree of every face on its way up, itself included
+      last = g;
+    }
+    root_of[f] = last;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("subtree sizes and splits kept under reroots and moves equal a fresh computation") {
+  // Two pieces: a torus and a spiky sphere side by side.
+  Mesh mesh = make_torus(2.0, 0.6, 12, 6);
+  const Mesh other = make_spiky_sphere(2, 0.4, 1.5, 9);
+  const int base = mesh.num_vertices();
+  for (const auto& p : other.positions) mesh.positions.push_back(p + Vec3(6, 0, 0));
+  for (const auto& t : other.faces) mesh.add_face(t[0] + base, t[1] + base, t[2] + base);
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  const int n = mesh.num_faces();
+  Rng rng(11);
+  UnfoldTree tree(mesh, topo, steepest_edge_tree(mesh, topo, random_direction(rng)));
+  std::vector<int> size, root_of;
+  int moves = 0;
+  for (int step = 0; step < 900; ++step) {
+    if (rng.below(3) == 0) tree.reroot(static_cast<int>(rng.below(n)));
+    // A random legal move: v onto a neighbour outside its subtree.
+    const int v = static_cast<int>(rng.below(n));
+    const int k = static_cast<int>(rng.below(3));
+    const int q = topo.neighbor[v][k];
+    if (tree.parent(v) >= 0 && q >= 0 && !tree.is_hinge(v, k) && !tree.in_subtree(q, v)) {
+      std::vector<Corners2> placed;
+      tree.split(v);
+      tree.place_split(k, placed);
+      tree.commit_split(k, placed);
+      ++moves;
+    }
+    if (step % 20 != 0) continue;
+    fresh_sizes(tree.parents(), size, root_of);
+    std::vector<int> piece_count(n, 0);
+    for (int f = 0; f < n; ++f) ++piece_count[root_of[f]];
+    for (int f = 0; f < n; ++f) {
+      REQUIRE(tree.subtree_size(f) == size[f]);
+      REQUIRE(tree.piece_size(f) == piece_count[root_of[f]]);
+    }
+    // Splits from the sizes equal splits read off a freshly built preorder (same faces, same order).
+    const int r = root_of[static_cast<int>(rng.below(n))];
+    for (int t = 0; t < 20; ++t) {
+      int w = static_cast<int>(rng.below(n));
+      if (root_of[w] != r || tree.parent(w) < 0) continue;
+      const UnfoldTree::Split lazy = tree.split(w);
+      REQUIRE(static_cast<int>(lazy.faces.size()) == tree.split_size(w));
+      std::vector<char> in(n, 0);
+      for (int f : lazy.faces) in[f] = 1;
+      for (int g = 0; g < n; ++g) {
+        if (root_of[g] != r) continue;
+        bool below = false;  // g in w's subtree, by walking up
+        for (int a = g; a >= 0; a = tree.parent(a)) below = below || a == w;
+        REQUIRE(static_cast<bool>(in[g]) == (below == lazy.moves_subtree));
+        REQUIRE(tree.in_side(g) == static_cast<bool>(in[g]));
+      }
+      UnfoldTree copy = tree;
+      copy.build_order(r);
+      const UnfoldTree::Split ordered = copy.split(w);
+      REQUIRE(ordered.moves_subtree == lazy.moves_subtree);
+      REQUIRE(ordered.faces == lazy.faces);
+    }
+  }
+  CHECK(moves > 250);  // about a third of the random picks are legal moves
+}
