@@ -1,7 +1,7 @@
 // Benchmark of Tabu Unfolding (not a timed test): generated meshes at several sizes, several seeds, plain
 // Tabu (the paper's) against our defaults (fast_tabu_options) in the same run. Every reported success is a
 // net verified by check_net (brute-force overlap count, lengths, orientation, hinges).
-//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|both|all|new]
+//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|both|all|new|order|A,B,...] [--progress]
 //                [--model FILE]... (real models instead of the generated ones)
 // Prints a Markdown table: mesh, faces, variant, successes/seeds, median seconds and iterations (successes only).
 #include <algorithm>
@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> models;  // real model files, run as they are
   int climb = -1;
   long restart = -1;
+  bool progress = false;  // --progress: the overlaps left, about once a second, on stderr
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -100,10 +101,19 @@ int main(int argc, char** argv) {
       models.push_back(next());
     } else if (a == "--climb") {
       climb = std::atoi(next().c_str());
+    } else if (a == "--progress") {
+      progress = true;
     } else if (a == "--restart") {
       restart = std::atol(next().c_str());
     } else if (a == "--variant") {
       const std::string v = next();
+      if (v.find(',') != std::string::npos) {  // a list: plain,fast-v2,fast
+        variants.clear();
+        size_t a = 0;
+        for (size_t b; (b = v.find(',', a)) != std::string::npos; a = b + 1) variants.push_back(v.substr(a, b - a));
+        variants.push_back(v.substr(a));
+        continue;
+      }
       variants = v == "both"  ? std::vector<std::string>{"plain", "fast"}
                  : v == "all" ? std::vector<std::string>{"plain", "fast-bottom-up", "fast-v1", "fast"}
                  : v == "new" ? std::vector<std::string>{"fast-v1", "fast-v2", "fast"}
@@ -111,7 +121,7 @@ int main(int argc, char** argv) {
                               : std::vector<std::string>{v};
     } else {
       std::fprintf(stderr, "usage: bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] "
-                           "[--variant plain|fast|fast-bottom-up|fast-v1|both|all|new] [--model FILE]...\n");
+                           "[--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|both|all|new|order|A,B,...] [--progress] [--model FILE]...\n");
       return 2;
     }
   }
@@ -137,6 +147,11 @@ int main(int argc, char** argv) {
           opt.time_limit = time_limit;
           if (climb >= 0) opt.climb_limit = climb;
           if (restart >= 0) opt.restart_after = restart;
+          int tick = 0;
+          if (progress)
+            opt.progress = [&tick](const std::string&, double fraction, const std::string& detail) {
+              if (tick++ % 4 == 0) std::fprintf(stderr, "  %.2f %s\n", fraction, detail.c_str());
+            };
           const TabuResult r = tabu_unfold(mesh, topo, opt);
           const NetCheck check = check_net(mesh, topo, r.net);
           initial.push_back(r.initial_overlaps);
