@@ -5,7 +5,8 @@
 //   - per --height (default 200): the parts each split strategy makes (bottom-up smallest-first, bottom-up
 //     largest-first, BFS chunks) and the lower bound ceil(area / page area), then the layout with
 //     --oversize split, tile and shrink: pages, pieces, tabs kept / shrunk / dropped, seconds; each layout
-//     also with the first version's tab placement ("v1", TabPlacement::FirstFit) on the same net.
+//     also with the first version's tab placement ("v1", TabPlacement::FirstFit) on the same net;
+//   - pages and fill of skyline against shelf packing, at fit, with split, and with every face its own piece.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "layout/split.h"
 #include "mesh/topology.h"
 #include "mesh/validate.h"
+#include "unfold/placement.h"
 #include "unfold/tabu.h"
 
 using namespace flowfold;
@@ -38,6 +40,23 @@ void report(const char* what, const Mesh& mesh, const Net& net, const LayoutOpti
               "dropped %5d (slits %4d)  %.2f s\n",
               what, s.pages.size(), tiled, s.pieces.size(), s.scale, s.cut_pairs, tabs - s.tabs_shrunk, s.tabs_shrunk,
               s.tabs_dropped, s.tabs_dropped_slits, t1 - t0);
+}
+
+/// Pages and fill (pieces' boxes over the pages' printable area less the footer) for skyline and shelf packing.
+void packing(const char* what, const Mesh& mesh, const Net& net, LayoutOptions o) {
+  std::printf("  %-10s packing:", what);
+  for (const auto& [mode, name] : {std::pair{Packing::Skyline, "skyline"}, std::pair{Packing::Shelf, "shelf"},
+                                   std::pair{Packing::Fewest, "fewest"}}) {
+    o.packing = mode;
+    const double t0 = now();
+    const Sheets s = layout_sheets(mesh, net, o);
+    const double t1 = now();
+    double boxes = 0, paper = 0;
+    for (const PlacedPiece& p : s.pieces) boxes += p.width * p.height;
+    for (const Page& p : s.pages) paper += p.printable.width() * (p.printable.height() - 6);
+    std::printf("  %s %3zu pages, fill %.3f (%.2f s)", name, s.pages.size(), boxes / paper, t1 - t0);
+  }
+  std::printf("\n");
 }
 
 }  // namespace
@@ -71,6 +90,7 @@ int main(int argc, char** argv) {
     o.tab_placement = TabPlacement::FirstFit;
     report("fit v1", mesh, net, o);
     o.tab_placement = TabPlacement::Search;
+    packing("fit", mesh, net, o);
     const BoundingBox bb = bounding_box(mesh.positions);
     for (double h : heights) {
       std::printf("height %.0f mm:\n", h);
@@ -105,7 +125,14 @@ int main(int argc, char** argv) {
         report(name, mesh, net, e);
         e.tab_placement = TabPlacement::FirstFit;
         report((std::string(name) + " v1").c_str(), mesh, net, e);
+        e.tab_placement = TabPlacement::Search;
+        if (mode == Oversize::Split) packing(name, mesh, net, e);
       }
+      // A packing workload: every face its own piece, no tabs.
+      const Net faces = make_net(mesh, topo, std::vector<int>(mesh.num_faces(), -1));
+      e.tabs = TabMode::None;
+      packing("faces", mesh, faces, e);
+      e.tabs = TabMode::One;
     }
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "bench_split: %s\n", ex.what());

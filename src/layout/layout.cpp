@@ -139,6 +139,7 @@ class Layouter {
   Local orient(const Draft& d) const;
   void title_block(Page& page, double scale_mm, int num_pieces) const;
   void place_pieces(const std::vector<Local>& locals);
+  void pack(const std::vector<Local>& locals, Packing packing);
   void add_piece_to_page(Page& page, const Local& local, int piece, const Vec2& origin, bool rotated) const;
   void tile_piece(const Local& local, int piece);
   Page new_page() const;
@@ -551,16 +552,80 @@ void Layouter::add_piece_to_page(Page& page, const Local& local, int piece, cons
 }
 
 void Layouter::place_pieces(const std::vector<Local>& locals) {
+  if (opt_.packing != Packing::Fewest) return pack(locals, opt_.packing);
+  // Both packings (milliseconds each), keeping the one with fewer pages; skyline on a tie.
+  const Sheets before = sheets_;
+  const auto tiles_before = page_tile_;
+  pack(locals, Packing::Skyline);
+  Sheets sky = std::move(sheets_);
+  auto sky_tiles = std::move(page_tile_);
+  sheets_ = before;
+  page_tile_ = tiles_before;
+  pack(locals, Packing::Shelf);
+  if (sky.pages.size() <= sheets_.pages.size()) {
+    sheets_ = std::move(sky);
+    page_tile_ = std::move(sky_tiles);
+  }
+}
+
+void Layouter::pack(const std::vector<Local>& locals, Packing packing) {
   struct Shelf { double y, height, x_next; };
-  struct Bin { Rect area; double y_next; std::vector<Shelf> shelves; };
+  // Skyline: from left to right, where the filled part of the page ends (y down: the lowest filled y).
+  struct Span { double x0, x1, y; };
+  struct Bin {
+    Rect area;
+    double y_next;
+    std::vector<Shelf> shelves;
+    std::vector<Span> skyline;
+  };
   std::vector<Bin> bins;
   const double gap = opt_.piece_gap;
   const bool page_tall = area_other_.height() >= area_other_.width();
+  const bool skyline = packing == Packing::Skyline;
   auto fits_empty = [&](const Rect& area, double w, double h) {
     return w <= area.width() + 1e-9 && h <= area.height() + 1e-9;
   };
+  auto make_bin = [&](const Rect& area) { return Bin{area, area.y0, {}, {{area.x0, area.x1 + gap, area.y0}}}; };
+  // Skyline: the top-most position (then left-most) for a w × h box, at the left end of some span; the
+  // box takes w + gap of the skyline so the next piece keeps its distance.
+  auto skyline_spot = [&](const Bin& bin, double w, double h) -> std::optional<Vec2> {
+    std::optional<Vec2> best;
+    for (size_t i = 0; i < bin.skyline.size(); ++i) {
+      const double x = bin.skyline[i].x0;
+      if (x + w > bin.area.x1 + 1e-9) break;
+      double y = bin.area.y0;
+      for (const Span& sp : bin.skyline)
+        if (sp.x1 > x + 1e-9 && sp.x0 < x + w - 1e-9) y = std::max(y, sp.y);
+      if (y + h > bin.area.y1 + 1e-9) continue;
+      if (!best || y < best->y() - 1e-9) best = Vec2(x, y);  // lowest bottom edge = lowest top (same h)
+    }
+    return best;
+  };
+  auto skyline_take = [&](Bin& bin, const Vec2& at, double w, double h) {
+    const double x0 = at.x(), x1 = at.x() + w + gap;
+    std::vector<Span> out;
+    for (const Span& sp : bin.skyline) {
+      if (sp.x1 <= x0 + 1e-12 || sp.x0 >= x1 - 1e-12) {
+        out.push_back(sp);
+        continue;
+      }
+      if (sp.x0 < x0 - 1e-9) out.push_back({sp.x0, x0, sp.y});  // no zero-width spans
+      if (sp.x1 > x1 + 1e-9) out.push_back({x1, sp.x1, sp.y});
+    }
+    out.push_back({x0, x1, at.y() + h + gap});
+    std::sort(out.begin(), out.end(), [](const Span& a, const Span& b) { return a.x0 < b.x0; });
+    bin.skyline.clear();
+    for (const Span& sp : out)  // merge neighbours at one height
+      if (!bin.skyline.empty() && std::abs(bin.skyline.back().y - sp.y) < 1e-12) bin.skyline.back().x1 = sp.x1;
+      else bin.skyline.push_back(sp);
+  };
   // Try to place a w × h box in bin b; on success returns its top-left corner.
   auto try_bin = [&](Bin& bin, double w, double h) -> std::optional<Vec2> {
+    if (skyline) {
+      const std::optional<Vec2> at = skyline_spot(bin, w, h);
+      if (at) skyline_take(bin, *at, w, h);
+      return at;
+    }
     for (Shelf& s : bin.shelves)
       if (s.x_next + w <= bin.area.x1 + 1e-9 && h <= s.height + 1e-9) {
         const Vec2 at(s.x_next, s.y);
@@ -586,6 +651,10 @@ void Layouter::place_pieces(const std::vector<Local>& locals) {
   auto height_of = [&](int i, bool t) { return t ? locals[i].w : locals[i].h; };
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return height_of(a, turn[a]) > height_of(b, turn[b]); });
+  if (skyline)  // largest first: the big boxes shape the skyline, the small ones fill its steps
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return locals[a].w * locals[a].h > locals[b].w * locals[b].h;
+    });
 
   std::vector<int> oversized;
   for (int i : order) {
@@ -593,6 +662,22 @@ void Layouter::place_pieces(const std::vector<Local>& locals) {
     std::optional<Vec2> at;
     int bin_index = -1;
     bool rotated = false;
+    if (skyline) {
+      // First page where it fits, turned whichever way ends higher up on that page.
+      for (size_t b = 0; b < bins.size() && !at; ++b) {
+        std::optional<Vec2> best;
+        bool best_t = false;
+        for (const bool t : {static_cast<bool>(turn[i]), !turn[i]}) {
+          const double w = t ? l.h : l.w, h = t ? l.w : l.h;
+          const std::optional<Vec2> spot = skyline_spot(bins[b], w, h);
+          if (spot && (!best || spot->y() + h < best->y() + (best_t ? l.w : l.h) - 1e-9)) best = spot, best_t = t;
+        }
+        if (best) {
+          skyline_take(bins[b], *best, best_t ? l.h : l.w, best_t ? l.w : l.h);
+          at = best, bin_index = static_cast<int>(b), rotated = best_t;
+        }
+      }
+    }
     for (int attempt = 0; attempt < 2 && !at; ++attempt) {
       const bool t = attempt == 0 ? turn[i] : !turn[i];
       const double w = t ? l.h : l.w, h = t ? l.w : l.h;
@@ -604,14 +689,14 @@ void Layouter::place_pieces(const std::vector<Local>& locals) {
       const double w = t ? l.h : l.w, h = t ? l.w : l.h;
       const Rect area = bins.empty() ? area_first_ : area_other_;
       if (!fits_empty(area, w, h)) continue;
-      bins.push_back({area, area.y0, {}});
+      bins.push_back(make_bin(area));
       at = try_bin(bins.back(), w, h);
       bin_index = static_cast<int>(bins.size()) - 1;
       rotated = t;
     }
     if (!at && bins.empty()) {
       // Not even on page 1: open page 1 (for the title block) and keep the piece for the later pages.
-      bins.push_back({area_first_, area_first_.y0, {}});
+      bins.push_back(make_bin(area_first_));
     }
     if (!at) {
       // Try the pages after the first at full height before giving up to tiling.
@@ -619,7 +704,7 @@ void Layouter::place_pieces(const std::vector<Local>& locals) {
         const bool t = attempt == 0 ? turn[i] : !turn[i];
         const double w = t ? l.h : l.w, h = t ? l.w : l.h;
         if (!fits_empty(area_other_, w, h)) continue;
-        bins.push_back({area_other_, area_other_.y0, {}});
+        bins.push_back(make_bin(area_other_));
         at = try_bin(bins.back(), w, h);
         bin_index = static_cast<int>(bins.size()) - 1;
         rotated = t;

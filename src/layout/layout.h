@@ -1,7 +1,7 @@
 #pragma once
 // Lays a net out on printable sheets: each piece turned onto its minimal-area bounding box, scaled, given
-// glue tabs and edge ids, folds classified, packed onto as few pages as possible (shelf packing with 90°
-// turns), a title block on page 1. Everything in millimetres; see layout/sheets.h for the result.
+// glue tabs and edge ids, folds classified, packed onto as few pages as possible (skyline or shelf packing
+// with 90° turns), a title block on page 1. Everything in millimetres; see layout/sheets.h for the result.
 #include <string>
 
 #include "layout/paper.h"
@@ -34,6 +34,13 @@ enum class TabPlacement {
   FirstFit,
 };
 
+/// How pieces (their bounding boxes, turned by 90° where that fits better) are packed onto pages.
+enum class Packing {
+  Fewest,   ///< both below, keeping the one with fewer pages (skyline on a tie); the default
+  Skyline,  ///< largest box first, each where its bottom edge ends highest up on the first page it fits
+  Shelf,    ///< rows of pieces, tallest first, each row as high as its first piece
+};
+
 struct LayoutOptions {
   PaperSize paper;            ///< portrait size; `landscape` swaps it
   bool landscape = false;
@@ -49,6 +56,7 @@ struct LayoutOptions {
   TabPlacement tab_placement = TabPlacement::Search;
   double flat_angle = 3;      ///< folds bending less than this (degrees) are not drawn
   double piece_gap = 3;       ///< mm between packed pieces
+  Packing packing = Packing::Fewest;
   std::string title;          ///< model name for the title block
 };
 

@@ -435,3 +435,24 @@ TEST_CASE("tab placement: both strategies keep tabs clear, printable and no stee
     if (s.tabs_dropped > 0) CHECK_FALSE(s.warnings.empty());
   }
 }
+
+TEST_CASE("packing: skyline and shelf place every piece once without overlap; the default keeps the fewer pages") {
+  const Mesh m = make_icosphere(2);
+  const Net net = face_pieces_net(m);
+  LayoutOptions o;
+  o.size_mode = SizeMode::Scale;
+  o.size = 40;
+  o.tabs = TabMode::None;
+  std::map<Packing, size_t> pages;
+  for (Packing packing : {Packing::Skyline, Packing::Shelf, Packing::Fewest}) {
+    o.packing = packing;
+    const Sheets s = layout_sheets(m, net, o);
+    check_sheets_valid(s);
+    std::vector<int> seen(m.num_faces(), 0);
+    for (const Page& page : s.pages)
+      for (int f : page.face_mesh) ++seen[f];
+    for (int f = 0; f < m.num_faces(); ++f) CHECK(seen[f] == 1);
+    pages[packing] = s.pages.size();
+  }
+  CHECK(pages[Packing::Fewest] == std::min(pages[Packing::Skyline], pages[Packing::Shelf]));
+}
