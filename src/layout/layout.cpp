@@ -914,19 +914,47 @@ Sheets Layouter::run() {
     SplitOptions so;
     so.scale = scale / input_.scale;
     so.pad = (opt_.tabs == TabMode::None ? 0 : opt_.tab_width) + 0.5;
-    double target = 1;
+    so.width = area_other_.width();
+    so.height = area_other_.height();
+    split_ = split_net(input_, so);
+    net_ = &split_.net;
     for (int round = 0;; ++round) {
-      so.width = area_other_.width() * target;
-      so.height = area_other_.height() * target;
-      split_ = split_net(input_, so);
-      net_ = &split_.net;
       prepare_net();
       locals = build_locals(scale);
-      double need = 1;
+      // Only the parts that came out too large are split again, each with the target it missed by.
+      std::vector<double> need(locals.size(), 1);
+      bool again = false;
       for (size_t i = 0; i < locals.size(); ++i)
-        if (net_->pieces[i].faces.size() > 1) need = std::min(need, fit_ratio(area_other_, locals[i]));
-      if (need >= 1 || round >= 8) break;
-      target *= std::min(need, 0.995);
+        if (net_->pieces[i].faces.size() > 1 && (need[i] = fit_ratio(area_other_, locals[i])) < 1) again = true;
+      if (!again || round >= 8) break;
+      Net next = split_.net;
+      next.pieces.clear();
+      std::vector<int> source;
+      for (size_t i = 0; i < locals.size(); ++i) {
+        const NetPiece& piece = split_.net.pieces[i];
+        if (need[i] >= 1) {
+          next.pieces.push_back(piece);
+          source.push_back(split_.source[i]);
+          continue;
+        }
+        Net one = split_.net;
+        one.pieces = {piece};
+        // By what it missed, and tighter each round: its faces may already fit the first tighter target.
+        const double factor = std::min(need[i], 0.995) * std::pow(0.97, round);
+        SplitOptions tighter = so;
+        tighter.width = so.width * factor;
+        tighter.height = so.height * factor;
+        const SplitResult r = split_net(one, tighter);
+        split_.too_large += r.too_large;
+        for (const NetPiece& part : r.net.pieces) {
+          next.parent[part.root] = -1;
+          next.pieces.push_back(part);
+          source.push_back(split_.source[i]);
+        }
+      }
+      split_.net = std::move(next);
+      split_.source = std::move(source);
+      split_.cuts = static_cast<int>(split_.net.pieces.size() - input_.pieces.size());
     }
     if (split_.cuts > 0) {
       std::vector<int> parts(input_.pieces.size(), 0);
