@@ -58,6 +58,7 @@ void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant == "fast-bottom-up" || variant == "fast-v1" || variant == "fast-v2" || variant == "plain-order")
     opt.rebuild_order = true;
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.root_at_partner = false;
+  if (variant.rfind("fast-p", 0) == 0) opt.partner_percent = std::atoi(variant.c_str() + 6);  // fast-p50
   if (variant == "fast-bottom-up") opt.cheap_first = false;
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.skip_hopeless = false;
 }

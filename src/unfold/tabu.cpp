@@ -183,7 +183,7 @@ class Solver {
     const auto& comp = comp_faces_[component_[f]];
     // Reroot at a random face other than f, so f can move.
     int r = -1;
-    if (opt_.root_at_partner) {
+    if (opt_.root_at_partner && (opt_.partner_percent >= 100 || rng_.below(100) < static_cast<std::uint64_t>(opt_.partner_percent))) {
       const auto& partners = index_->partners(f);  // never f itself, always in f's piece
       r = partners[rng_.below(partners.size())];
     } else {

@@ -44,6 +44,9 @@ struct TabuOptions {
   /// every node of the climb from f separates f from g, so every move tried can undo that overlap, and the
   /// climb is as long as the tree path between the two faces (usually far shorter than to a random root).
   bool root_at_partner = false;
+  /// With root_at_partner: the share of iterations (percent) that reroot at a partner; the others reroot
+  /// at a random face of the piece, as the paper does.
+  int partner_percent = 100;
   /// Rebuild the piece's preorder after every reroot (O(n) per iteration), as before subtree sizes were
   /// kept up to date; the same moves either way, so this is only there to measure the difference.
   bool rebuild_order = false;
