@@ -61,6 +61,7 @@ DecodedImage decode_png(const std::vector<unsigned char>& bytes, const ImageDeco
     cairo_set_source_surface(cr, s, 0, 0);
     cairo_paint(cr);
     cairo_destroy(cr);
+    cairo_surface_flush(c);  // pixels complete before anyone reads them directly
     cairo_surface_destroy(s);
     s = c;
   }

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <Eigen/SVD>
+
 #include "render/image_decode.h"
 
 namespace flowfold {
@@ -23,6 +25,9 @@ std::array<Vec2, 3> grown(const std::array<Vec2, 3>& t, double d) {
   const double k = (r + d) / r;
   return {c + (t[0] - c) * k, c + (t[1] - c) * k, c + (t[2] - c) * k};
 }
+
+/// Largest page extent (mm) of one image tile: beyond, the face's UVs are all but degenerate.
+constexpr double kMaxTileMm = 1e5;
 
 constexpr uintmax_t kMaxTextureFileBytes = uintmax_t{256} << 20;
 
@@ -100,6 +105,33 @@ cairo_extend_t extend_of(TextureWrap w) {
   return CAIRO_EXTEND_REPEAT;
 }
 
+/// Texel index along an axis of `n` texels for texel coordinate `x`, continued past the image as `e` says.
+int wrap_index(double x, int n, cairo_extend_t e) {
+  if (!std::isfinite(x)) return 0;
+  long long i = static_cast<long long>(std::floor(x));
+  if (e == CAIRO_EXTEND_PAD) return static_cast<int>(std::clamp<long long>(i, 0, n - 1));
+  if (e == CAIRO_EXTEND_REFLECT) {
+    i = ((i % (2LL * n)) + 2LL * n) % (2LL * n);
+    return static_cast<int>(i < n ? i : 2LL * n - 1 - i);
+  }
+  return static_cast<int>(((i % n) + n) % n);
+}
+
+/// The colour (sRGB, [0, 1]) of the texel at texel coordinates (x, y) of an RGB24/ARGB32 image.
+std::array<double, 3> texel(cairo_surface_t* s, double x, double y, cairo_extend_t e) {
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+  const unsigned char* row = cairo_image_surface_get_data(s) +
+                             static_cast<size_t>(wrap_index(y, h, e)) * cairo_image_surface_get_stride(s);
+  const uint32_t p = reinterpret_cast<const uint32_t*>(row)[wrap_index(x, w, e)];
+  const double a = cairo_image_surface_get_format(s) == CAIRO_FORMAT_ARGB32 ? (p >> 24) / 255.0 : 1.0;
+  std::array<double, 3> c;
+  for (int k = 0; k < 3; ++k) {
+    const double v = ((p >> (16 - 8 * k)) & 0xFF) / 255.0;
+    c[k] = a > 0 ? std::min(1.0, v / a) : 1.0;  // premultiplied; transparent shows the paper
+  }
+  return c;
+}
+
 }  // namespace
 
 double linear_to_srgb(double c) {
@@ -159,6 +191,8 @@ TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
         }
       }
       if (!s) warnings_.push_back(what + ": " + error + "; its base colour is used instead");
+      // No cairo_surface_flush on these from here on: it drops the JPEG mime data, and flushing while a PDF
+      // holds a snapshot makes the PDF embed a fresh copy (texel() reads the pixels without it).
       if (s) images_.push_back(s);
       decoded.push_back({embedded ? std::string() : m.texture_path, embedded ? &m.texture_bytes : nullptr,
                          m.texture_factor, s});
@@ -224,13 +258,16 @@ void TexturePainter::set_source(cairo_t* cr, int f, const std::array<Vec2, 3>& p
     cairo_set_source_rgba(cr, 1, 1, 1, 1);
     return;
   }
-  Eigen::Matrix2d A = T * P.inverse();
-  // UVs squashed to a point or a line (exporters write them) leave A singular, which Cairo refuses: show the
-  // texel at the UVs' centre over the whole face instead.
-  if (!(std::abs(T.determinant()) > 1e-6) || !A.allFinite()) {
-    A = Eigen::Matrix2d::Identity() * 1e-4;
-    t[0] = (t[0] + t[1] + t[2]) / 3.0;
-    if (!t[0].allFinite()) t[0] = Vec2(0, 0);
+  const Eigen::Matrix2d A = T * P.inverse();
+  // UVs squashed to a point or a line (exporters write them) leave A singular, which Cairo refuses; nearly
+  // so, one image tile would span a hundred metres of page, which PDF viewers fail to allocate. Such a face shows the
+  // texel at its UVs' centre, flat.
+  const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix2d>(A).singularValues();
+  if (!A.allFinite() || !(sigma(1) * kMaxTileMm > std::max(w, h))) {
+    const Vec2 c = (t[0] + t[1] + t[2]) / 3.0;
+    const std::array<double, 3> rgb = texel(s, c.x(), c.y(), face_extend_[f]);
+    cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+    return;
   }
   const Vec2 b = t[0] - A * p[0];
   cairo_matrix_t mat;

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <jpeglib.h>
+#include <Eigen/SVD>
 #include <map>
 #include <set>
 
@@ -380,31 +381,42 @@ TEST_CASE("textures: a real JPEG-textured OBJ (assimp's spider) prints its textu
     Eigen::Matrix2d U;
     U << (uv[1] - uv[0]).cast<double>(), (uv[2] - uv[0]).cast<double>();
     if (std::abs(U.determinant()) < 1e-9) continue;
-    // Texel centres inside the face (UVs may leave [0, 1]: the texel repeats).
-    Eigen::Vector2d lo_uv = uv[0].cast<double>().cwiseMin(uv[1].cast<double>()).cwiseMin(uv[2].cast<double>());
-    Eigen::Vector2d hi_uv = uv[0].cast<double>().cwiseMax(uv[1].cast<double>()).cwiseMax(uv[2].cast<double>());
-    for (int j = static_cast<int>(std::floor(lo_uv.y() * th)); j <= static_cast<int>(hi_uv.y() * th); ++j)
-      for (int k = static_cast<int>(std::floor(lo_uv.x() * tw)); k <= static_cast<int>(hi_uv.x() * tw); ++k) {
-        const Eigen::Vector2d ab = U.inverse() * (Eigen::Vector2d((k + 0.5) / tw, (j + 0.5) / th) - uv[0].cast<double>());
+    // Pixel centres well inside the face, each compared with the texture bilinearly interpolated (repeating)
+    // at that centre's UV: what Cairo's filter does where the texture is not minified (at most 1.3 texels per
+    // pixel; beyond, it averages boxes of texels). Page pixel → UV is the face's affine map, solved here.
+    Eigen::Matrix2d P;
+    P << (page.faces[i][1] - page.faces[i][0]) * px, (page.faces[i][2] - page.faces[i][0]) * px;
+    if (std::abs(P.determinant()) < 1e-9) continue;
+    const Eigen::Matrix2d texels_per_pixel = Eigen::DiagonalMatrix<double, 2>(tw, th) * U * P.inverse();
+    if (Eigen::JacobiSVD<Eigen::Matrix2d>(texels_per_pixel).singularValues()(0) > 1.3) continue;
+    const Vec2 q0 = page.faces[i][0] * px;
+    Vec2 lo_px = q0, hi_px = q0;
+    for (const Vec2& c : page.faces[i]) lo_px = lo_px.cwiseMin(c * px), hi_px = hi_px.cwiseMax(c * px);
+    for (int y = static_cast<int>(lo_px.y()); y <= static_cast<int>(hi_px.y()); y += 2)
+      for (int x = static_cast<int>(lo_px.x()); x <= static_cast<int>(hi_px.x()); x += 2) {
+        const Eigen::Vector2d ab = P.inverse() * (Vec2(x + 0.5, y + 0.5) - q0);
         if (std::min({ab.x(), ab.y(), 1 - ab.x() - ab.y()}) < 0.15) continue;
-        const Vec2 p = page.faces[i][0] * (1 - ab.x() - ab.y()) + page.faces[i][1] * ab.x() + page.faces[i][2] * ab.y();
-        const int x = static_cast<int>(p.x() * px), y = static_cast<int>(p.y() * px);
-        // A photo texture: compare only where the print is locally flat (not on a texel edge or a printed line).
-        bool uniform = true;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) uniform = uniform && close(pixel(png, x + dx, y + dy), pixel(png, x, y), 10);
-        if (!uniform) continue;
-        const Rgb want = pixel(tex, ((k % tw) + tw) % tw, ((j % th) + th) % th);
+        const Eigen::Vector2d t = Eigen::DiagonalMatrix<double, 2>(tw, th) * (uv[0].cast<double>() + U * ab) -
+                                  Eigen::Vector2d(0.5, 0.5);
+        const int i0 = static_cast<int>(std::floor(t.x())), j0 = static_cast<int>(std::floor(t.y()));
+        const double fx = t.x() - i0, fy = t.y() - j0;
+        auto at = [&](int a, int b) { return pixel(tex, ((a % tw) + tw) % tw, ((b % th) + th) % th); };
+        const Rgb c00 = at(i0, j0), c10 = at(i0 + 1, j0), c01 = at(i0, j0 + 1), c11 = at(i0 + 1, j0 + 1);
+        auto mix = [&](int Rgb::*ch) {
+          return static_cast<int>(std::lround((1 - fy) * ((1 - fx) * c00.*ch + fx * c10.*ch) + fy * ((1 - fx) * c01.*ch + fx * c11.*ch)));
+        };
+        const Rgb want{mix(&Rgb::r), mix(&Rgb::g), mix(&Rgb::b)};
         ++compared;
         faces_seen.insert(f);
-        if (close(pixel(png, x, y), want, 16)) ++matched;
+        if (close(pixel(png, x, y), want, 12)) ++matched;
       }
   }
   for (auto& [m, s] : textures) cairo_surface_destroy(s);
   cairo_surface_destroy(png);
   CAPTURE(compared);
   CAPTURE(matched);
-  CHECK(faces_seen.size() >= 20);
-  CHECK(compared >= 200);
-  CHECK(matched >= compared * 97 / 100);
+  MESSAGE("spider: ", faces_seen.size(), " faces, ", compared, " pixels compared, ", matched, " matched");
+  CHECK(faces_seen.size() >= 8);
+  CHECK(compared >= 10000);
+  CHECK(matched >= compared * 98 / 100);  // the rest: printed edge ids and lines over the faces
 }
