@@ -56,6 +56,8 @@ nlohmann::ordered_json to_json(const std::string& path, const LoadInfo& info, co
   j["components"] = comps;
   j["non_manifold_edges"] = r.non_manifold_edges;
   j["non_manifold_vertices"] = r.non_manifold_vertices;
+  j["non_manifold_edges_left"] = r.non_manifold_edges_left;
+  j["non_manifold_vertices_left"] = r.non_manifold_vertices_left;
   j["orientable"] = r.orientable;
   j["non_finite_vertices"] = r.non_finite_vertices;
   j["repaired"] = {{"flipped_faces", r.flipped_faces},
@@ -108,7 +110,11 @@ std::string to_text(const std::string& path, const LoadInfo& info, const Mesh& m
   if (shown < r.components.size()) o << "    ... " << r.components.size() - shown << " more\n";
   o << "  boundary     " << r.boundary_loops << " loops, " << r.boundary_edges << " edges\n";
   o << "  manifold     " << r.non_manifold_edges << " non-manifold edges, " << r.non_manifold_vertices
-    << " non-manifold vertices\n";
+    << " non-manifold vertices" << (r.non_manifold_edges + r.non_manifold_vertices > 0
+                                         ? ", " + std::to_string(r.non_manifold_edges_left) + " and " +
+                                               std::to_string(r.non_manifold_vertices_left) + " left after the split"
+                                         : std::string())
+    << "\n";
   o << "  orientable   " << (r.orientable ? "yes" : "no") << "\n";
   o << "  non-finite   " << r.non_finite_vertices << " vertices\n";
   o << "  repaired     " << r.flipped_faces << " faces flipped, " << r.degenerate_faces << " degenerate and "

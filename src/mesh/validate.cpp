@@ -102,65 +102,130 @@ void drop_unused_vertices(Mesh& mesh, MeshReport& r) {
     for (int& v : t) v = remap[v];
 }
 
-bool has_non_manifold_edge(const Topology& topo) {
-  for (const Edge& e : topo.edges)
-    if (e.sides.size() > 2 || (e.sides.size() == 2 && e.sides[0][0] == e.sides[1][0])) return true;
-  return false;
+bool is_non_manifold(const Edge& e) {
+  return e.sides.size() > 2 || (e.sides.size() == 2 && e.sides[0][0] == e.sides[1][0]);
 }
 
-// The fan of each face corner: corners around one vertex joined through manifold edges share a class.
-// Returns the class root per corner 3f + k.
+// At a non-manifold edge, pairs the faces that bound one wedge of space: neighbours in the angular order
+// around the edge whose normals both point away from the wedge between them, as two faces of one solid do.
+// Faces without such a partner (a fin, or a face against the others' orientation) get none: the edge is a
+// cut there. Returns pairs of sides (face, k).
+std::vector<std::array<std::array<int, 2>, 2>> wedge_pairs(const Mesh& mesh, const Edge& e) {
+  const Vec3 a = mesh.positions[e.v0], b = mesh.positions[e.v1];
+  const Vec3 d = (b - a).normalized();
+  struct Side {
+    std::array<int, 2> side;
+    double angle;
+    bool normal_forward;  // the face's normal points towards increasing angle around d
+  };
+  std::vector<Side> sides;
+  Vec3 u0 = Vec3::Zero();
+  for (const auto& side : e.sides) {
+    const Triangle& t = mesh.faces[side[0]];
+    const Vec3 c = mesh.positions[t[(side[1] + 2) % 3]];
+    Vec3 u = (c - a) - d * d.dot(c - a);
+    if (!(u.norm() > 0)) return {};  // degenerate: leave the edge cut
+    u.normalize();
+    if (sides.empty()) u0 = u;
+    const double angle = std::atan2(d.dot(u0.cross(u)), u0.dot(u));
+    const Vec3 n = (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]);
+    sides.push_back({side, angle, n.dot(d.cross(u)) > 0});
+  }
+  std::stable_sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.angle < y.angle; });
+  std::vector<std::array<std::array<int, 2>, 2>> pairs;
+  const std::size_t n = sides.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // A face whose normal points backwards has its wedge ahead: it pairs with the next face if that one's
+    // normal points forwards (away from the same wedge).
+    const Side& x = sides[i];
+    const Side& y = sides[(i + 1) % n];
+    if (!x.normal_forward && y.normal_forward && x.side[0] != y.side[0]) pairs.push_back({x.side, y.side});
+  }
+  return pairs;
+}
+
+// Unites the corners of faces f and g that sit at the same vertex of their shared edge (f's edge k, g's edge kg).
+void unite_across(const Mesh& mesh, int f, int k, int g, int kg, UnionFind& corners) {
+  for (int c : {k, (k + 1) % 3}) {
+    const int v = mesh.faces[f][c];
+    for (int cg : {kg, (kg + 1) % 3})
+      if (mesh.faces[g][cg] == v) corners.unite(3 * f + c, 3 * g + cg);
+  }
+}
+
+// The fan of each face corner: corners around one vertex joined through manifold edges, and through the
+// wedge pairs of non-manifold edges, share a class. Returns the class root per corner 3f + k.
 std::vector<int> corner_fans(const Mesh& mesh, const Topology& topo) {
   const int nf = mesh.num_faces();
   UnionFind corners(3 * nf);
   for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      int n = topo.neighbor[f][k];
-      if (n < 0) continue;
-      int kn = topo.neighbor_edge[f][k];
-      // Edge k of f joins corners k and k+1; find the same vertices in n.
-      for (int c : {k, (k + 1) % 3}) {
-        int v = mesh.faces[f][c];
-        for (int cn : {kn, (kn + 1) % 3})
-          if (mesh.faces[n][cn] == v) corners.unite(3 * f + c, 3 * n + cn);
-      }
-    }
+    for (int k = 0; k < 3; ++k)
+      if (topo.neighbor[f][k] >= 0) unite_across(mesh, f, k, topo.neighbor[f][k], topo.neighbor_edge[f][k], corners);
+  for (const Edge& e : topo.edges)
+    if (is_non_manifold(e))
+      for (const auto& [x, y] : wedge_pairs(mesh, e)) unite_across(mesh, x[0], x[1], y[0], y[1], corners);
   std::vector<int> fan(3 * nf);
   for (int i = 0; i < 3 * nf; ++i) fan[i] = corners.find(i);
   return fan;
 }
 
-// Vertices whose incident corners do not form a single fan through manifold edges (bow ties). Unless there
-// is a non-manifold edge (where splitting would tear the surface open), every fan but the first
-// gets its own copy of the vertex: the fans only touched at a point, which paper cannot hold together anyway,
-// so the surface and every edge stay as they were. Returns true when it split.
-bool find_and_split_non_manifold_vertices(Mesh& mesh, const Topology& topo, MeshReport& r) {
-  const std::vector<int> fan = corner_fans(mesh, topo);
-  std::vector<int> fan_root(mesh.num_vertices(), -1);
+struct NonManifold {
+  int edges = 0, vertices = 0;
+  std::array<int, 2> first_edge{-1, -1};
+  int first_edge_face = -1, first_vertex = -1;
+};
+
+// Non-manifold edges (more than two face sides) and vertices (corners in more than one fan through manifold
+// edges: bow ties, and the ends of non-manifold edges).
+NonManifold count_non_manifold(const Mesh& mesh, const Topology& topo) {
+  NonManifold out;
+  for (const Edge& e : topo.edges)
+    if (is_non_manifold(e) && out.edges++ == 0) {
+      out.first_edge = {e.v0, e.v1};
+      out.first_edge_face = mesh.face_id[e.sides[0][0]];
+    }
+  const int nf = mesh.num_faces();
+  UnionFind corners(3 * nf);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k)
+      if (topo.neighbor[f][k] >= 0) unite_across(mesh, f, k, topo.neighbor[f][k], topo.neighbor_edge[f][k], corners);
+  std::vector<int> root(mesh.num_vertices(), -1);
   std::vector<char> bad(mesh.num_vertices(), 0);
-  for (int f = 0; f < mesh.num_faces(); ++f)
+  for (int f = 0; f < nf; ++f)
     for (int c = 0; c < 3; ++c) {
-      int v = mesh.faces[f][c];
-      if (fan_root[v] < 0) fan_root[v] = fan[3 * f + c];
-      else if (fan_root[v] != fan[3 * f + c]) bad[v] = 1;
+      const int v = mesh.faces[f][c], fan = corners.find(3 * f + c);
+      if (root[v] < 0) root[v] = fan;
+      else if (root[v] != fan) bad[v] = 1;
     }
   for (int v = 0; v < mesh.num_vertices(); ++v)
-    if (bad[v] && r.non_manifold_vertices++ == 0) r.first_non_manifold_vertex = v;
-  if (r.non_manifold_vertices == 0 || has_non_manifold_edge(topo)) return false;
+    if (bad[v] && out.vertices++ == 0) out.first_vertex = v;
+  return out;
+}
+
+// Gives every fan (corner_fans) of a vertex its own copy of the vertex but the first. At a bow tie the fans
+// only touched at a point, which paper cannot hold together anyway; at a non-manifold edge each wedge pair
+// keeps its hinge and the edge becomes one edge per pair (a fin's edge a cut). Returns the vertices added.
+int split_fans(Mesh& mesh, const Topology& topo) {
+  const std::vector<int> fan = corner_fans(mesh, topo);
+  std::vector<int> first_fan(mesh.num_vertices(), -1);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c)
+      if (first_fan[mesh.faces[f][c]] < 0) first_fan[mesh.faces[f][c]] = fan[3 * f + c];
   std::vector<int> copy_of_fan(3 * mesh.num_faces(), -1);  // by fan root: the vertex its corners now use
+  int added = 0;
   for (int f = 0; f < mesh.num_faces(); ++f)
     for (int c = 0; c < 3; ++c) {
       int& v = mesh.faces[f][c];
       const int root = fan[3 * f + c];
-      if (!bad[v] || root == fan_root[v]) continue;
+      if (root == first_fan[v]) continue;
       if (copy_of_fan[root] < 0) {
         copy_of_fan[root] = mesh.num_vertices();
         mesh.positions.push_back(mesh.positions[v]);
-        ++r.split_vertices;
+        ++added;
       }
       v = copy_of_fan[root];
     }
-  return true;
+  return added;
 }
 
 // Makes each component's orientation consistent by breadth-first propagation over manifold edges; a conflict
@@ -222,7 +287,7 @@ void orient(Mesh& mesh, const Topology& topo, const std::vector<int>& comp, int 
 }  // namespace
 
 bool MeshReport::unfoldable() const {
-  return faces > 0 && non_manifold_edges == 0 && (non_manifold_vertices == 0 || split_vertices > 0) && orientable &&
+  return faces > 0 && non_manifold_edges_left == 0 && non_manifold_vertices_left == 0 && orientable &&
          non_finite_vertices == 0;
 }
 
@@ -231,13 +296,13 @@ std::string MeshReport::problem() const {
     return std::to_string(non_finite_vertices) + " vertices with NaN or infinite coordinates (first: vertex " +
            std::to_string(first_non_finite_vertex) + ")";
   if (faces == 0) return "no faces left to unfold";
-  if (non_manifold_edges > 0)
-    return std::to_string(non_manifold_edges) + " non-manifold edges, shared by more than two faces (first: between "
-           "vertices " + std::to_string(first_non_manifold_edge[0]) + " and " +
-           std::to_string(first_non_manifold_edge[1]) + ", on input face " +
+  if (non_manifold_edges_left > 0)
+    return std::to_string(non_manifold_edges_left) + " non-manifold edges, shared by more than two faces, that "
+           "splitting cannot separate (first: between vertices " + std::to_string(first_non_manifold_edge[0]) +
+           " and " + std::to_string(first_non_manifold_edge[1]) + ", on input face " +
            std::to_string(first_non_manifold_edge_face) + ")";
-  if (non_manifold_vertices > 0 && split_vertices == 0)
-    return std::to_string(non_manifold_vertices) + " non-manifold vertices, where separate fans of faces touch "
+  if (non_manifold_vertices_left > 0)
+    return std::to_string(non_manifold_vertices_left) + " non-manifold vertices, where separate fans of faces touch "
            "(first: vertex " + std::to_string(first_non_manifold_vertex) + ")";
   if (!orientable) {
     int n = 0;
@@ -273,7 +338,20 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
   }
 
   Topology topo = build_topology(m.num_vertices(), m.faces);
-  if (find_and_split_non_manifold_vertices(m, topo, r)) topo = build_topology(m.num_vertices(), m.faces);
+  NonManifold found = count_non_manifold(m, topo);
+  r.non_manifold_edges = found.edges;
+  r.non_manifold_vertices = found.vertices;
+  if (found.edges > 0 || found.vertices > 0) {
+    r.split_vertices = split_fans(m, topo);
+    topo = build_topology(m.num_vertices(), m.faces);
+    const NonManifold left = count_non_manifold(m, topo);
+    r.non_manifold_edges_left = left.edges;
+    r.non_manifold_vertices_left = left.vertices;
+    if (left.edges > 0 || left.vertices > 0) found = left;  // name an offender that is still there
+  }
+  r.first_non_manifold_edge = found.first_edge;
+  r.first_non_manifold_edge_face = found.first_edge_face;
+  r.first_non_manifold_vertex = found.first_vertex;
   r.vertices = m.num_vertices();
   r.faces = m.num_faces();
   r.edges = topo.num_edges();
@@ -308,11 +386,6 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
       ++r.boundary_edges;
       boundary.unite(e.v0, e.v1);
       on_boundary[e.v0] = on_boundary[e.v1] = 1;
-    } else if (e.sides.size() > 2 || e.sides[0][0] == e.sides[1][0]) {
-      if (r.non_manifold_edges++ == 0) {
-        r.first_non_manifold_edge = {e.v0, e.v1};
-        r.first_non_manifold_edge_face = m.face_id[f0];
-      }
     }
   }
   // Boundary loops: connected pieces of the boundary-edge graph, attributed to the component of one of its edges.

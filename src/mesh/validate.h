@@ -10,8 +10,8 @@ namespace flowfold {
 
 struct ValidateOptions {
   /// Apply the safe repairs: remove degenerate and duplicate faces and unused vertices, split vertices where
-  /// separate fans touch, make the orientation of each orientable component consistent (closed components
-  /// outward). False: report only.
+  /// separate fans touch (bow ties and non-manifold edges; see MeshReport::split_vertices), make the
+  /// orientation of each orientable component consistent (closed components outward). False: report only.
   bool repair = true;
   /// A face is degenerate when two corners are the same vertex or its area is below this × bbox diagonal².
   double degenerate_area = 1e-14;
@@ -32,14 +32,17 @@ struct MeshReport {
   int vertices = 0, faces = 0, edges = 0;  ///< after repair
   int boundary_edges = 0, boundary_loops = 0;
   std::vector<ComponentReport> components;
-  int non_manifold_edges = 0;       ///< edges with more than two face sides
-  std::array<int, 2> first_non_manifold_edge{-1, -1};  ///< its vertices
-  int first_non_manifold_edge_face = -1;               ///< input id of one face on it
-  int non_manifold_vertices = 0;    ///< vertices whose faces form more than one fan (bow ties)
-  int first_non_manifold_vertex = -1;
-  /// Vertices added by the repair that gives every fan of a non-manifold vertex its own copy (only when there
-  /// is no non-manifold edge); the fans touched at a point only, so the surface is the same.
+  int non_manifold_edges = 0;       ///< edges with more than two face sides, as found
+  int non_manifold_vertices = 0;    ///< vertices whose faces form more than one fan (bow ties), as found
+  /// Vertices added by the repair that gives every fan of a non-manifold vertex its own copy: fans that touch
+  /// at a point come apart, and at a non-manifold edge the faces that bound one wedge of space stay hinged in
+  /// pairs (a fin's edge becomes a cut). Every face keeps its corner positions.
   int split_vertices = 0;
+  int non_manifold_edges_left = 0;     ///< after that repair (a surface pinched along an edge)
+  int non_manifold_vertices_left = 0;  ///< after that repair
+  std::array<int, 2> first_non_manifold_edge{-1, -1};  ///< its vertices (one left after repair, if any)
+  int first_non_manifold_edge_face = -1;               ///< input id of one face on it
+  int first_non_manifold_vertex = -1;
   bool orientable = true;
   int first_non_orientable_face = -1;  ///< input id of a face where the orientation cannot be made consistent
   int flipped_faces = 0;            ///< faces whose orientation was reversed to make it consistent / outward

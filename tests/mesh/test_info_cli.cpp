@@ -24,7 +24,6 @@ flowfold::test::CommandResult run(const std::string& args) {
 
 TEST_CASE("flowfold info exit codes") {
   CHECK(run("info " + std::string(FLOWFOLD_SOURCE_DIR) + "/examples/cube.obj").code == 0);
-  CHECK(run("info '" + data_path("topology/fin.obj") + "'").code == 4);
   CHECK(run("info '" + data_path("topology/nan.obj") + "'").code == 4);
   CHECK(run("info '" + data_path("bad/gltf_buffer_escape.gltf") + "'").code == 3);
   CHECK(run("info '" + data_path("no_such.obj") + "'").code == 3);
@@ -51,7 +50,8 @@ TEST_CASE("flowfold info --json agrees with validate_mesh") {
   CHECK(jb["unfoldable"] == true);
   CHECK(jb["non_manifold_vertices"] == 1);
   CHECK(jb["repaired"]["split_vertices"] == 1);
-  const auto bad = run("info --json '" + data_path("topology/fin.obj") + "'");
+  CHECK(jb["non_manifold_vertices_left"] == 0);
+  const auto bad = run("info --json '" + data_path("topology/nan.obj") + "'");
   CHECK(bad.code == 4);
   CHECK(nlohmann::json::parse(bad.out)["unfoldable"] == false);
   // Deterministic output.

@@ -166,12 +166,13 @@ TEST_CASE("load_valid_mesh accepts the example and refuses bad surfaces with Top
   Mesh m = load_valid_mesh(std::string(FLOWFOLD_SOURCE_DIR) + "/examples/cube.obj");
   CHECK(m.num_faces() == 12);
   CHECK(test::signed_volume6(m) > 0);
-  for (const char* f : {"topology/fin.obj", "topology/nan.obj", "topology/inf.off",
+  for (const char* f : {"topology/nan.obj", "topology/inf.off",
                         "topology/empty_faces.obj"}) {
     CAPTURE(f);
     CHECK_THROWS_AS(load_valid_mesh(data_path(f)), TopologyError);
   }
   CHECK(load_valid_mesh(data_path("topology/bowtie.obj")).num_faces() == 8);  // split, see test_validate
+  CHECK(load_valid_mesh(data_path("topology/fin.obj")).num_faces() == 3);
   CHECK_THROWS_AS(load_mesh(data_path("cube/cube.obj"), {-1.0}), UsageError);
   CHECK_THROWS_AS(load_mesh(data_path("cube/cube.obj"), {NAN}), UsageError);
 }

@@ -58,16 +58,59 @@ TEST_CASE("a Möbius strip is non-orientable and refused") {
   CHECK_THROWS_AS(require_unfoldable(r, "strip"), TopologyError);
 }
 
-TEST_CASE("a non-manifold edge is refused with the first offender; its vertices are not split") {
-  Mesh fin = load_mesh(data_path("topology/fin.obj"));
-  const int vertices_before = fin.num_vertices();
+TEST_CASE("a non-manifold edge (three sheets on one edge) is split: one consistent pair stays hinged, the fin comes apart") {
+  // fin.obj: faces 0 and 1 meet at edge 0-1 with opposite directions (one sheet, normals both +z); face 2
+  // stands up from the same edge.
+  const Mesh input = load_mesh(data_path("topology/fin.obj"));
+  Mesh fin = input;
   MeshReport r = validate_mesh(fin, {});
   CHECK(r.non_manifold_edges == 1);
   CHECK(r.first_non_manifold_edge == std::array<int, 2>{0, 1});
-  CHECK(r.split_vertices == 0);  // splitting there would tear the surface open
-  CHECK(fin.num_vertices() == vertices_before);
-  CHECK_FALSE(r.unfoldable());
-  CHECK(r.problem().find("non-manifold edge") != std::string::npos);
+  CHECK(r.non_manifold_edges_left == 0);
+  CHECK(r.non_manifold_vertices_left == 0);
+  CHECK(r.split_vertices == 2);  // the fin's own copies of the edge's two ends
+  CHECK(fin.num_vertices() == input.num_vertices() + 2);
+  CHECK(r.unfoldable());
+  REQUIRE(r.components.size() == 2);
+  CHECK(r.components[0].faces == 2);  // faces 0 and 1, still hinged at the edge
+  CHECK(r.components[0].boundary_loops == 1);
+  CHECK(r.components[1].faces == 1);  // the fin
+  for (int k = 0; k < 3; ++k) CHECK(fin.corner(2, k) == input.corner(2, k));
+  REQUIRE(fin.num_faces() == input.num_faces());
+  const MeshReport again = validate_mesh(fin, {});
+  CHECK(again.non_manifold_edges == 0);
+  CHECK(again.split_vertices == 0);
+}
+
+TEST_CASE("two cubes sharing an edge come apart at it, each keeping its hinges there") {
+  // Cube 2 is cube 1 moved by (1, 1, 0): they share the edge x = y = 1 (4 faces on it, 2 per cube).
+  Mesh two = make_cube(1.0);
+  const Mesh second = make_cube(1.0);
+  const int nv = two.num_vertices();
+  const Vec3 shift(1.0, 1.0, 0.0);
+  Vec3 lo = two.positions[0];
+  for (const Vec3& p : two.positions) lo = lo.cwiseMin(p);
+  for (const Vec3& p : second.positions) two.positions.push_back(p + shift);
+  for (const Triangle& t : second.faces) two.add_face(t[0] + nv, t[1] + nv, t[2] + nv);
+  // Weld the shared edge: vertices of cube 2 that land on cube 1's.
+  std::vector<int> remap(two.num_vertices());
+  for (int v = 0; v < two.num_vertices(); ++v) {
+    remap[v] = v;
+    for (int w = 0; w < nv && v >= nv; ++w)
+      if ((two.positions[v] - two.positions[w]).norm() < 1e-12) remap[v] = w;
+  }
+  for (Triangle& t : two.faces)
+    for (int& v : t) v = remap[v];
+  MeshReport r = validate_mesh(two, {});
+  CHECK(r.non_manifold_edges >= 1);
+  CHECK(r.split_vertices == 2);
+  CHECK(r.unfoldable());
+  REQUIRE(r.components.size() == 2);
+  for (const ComponentReport& c : r.components) {
+    CHECK(c.faces == 12);
+    CHECK(c.boundary_loops == 0);  // each cube closed: its two faces at the edge still hinge
+    CHECK(c.genus == 0);
+  }
 }
 
 TEST_CASE("a bow-tie vertex (two fans touching at a point) is split into one vertex per fan") {
