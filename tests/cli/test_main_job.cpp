@@ -177,11 +177,24 @@ TEST_CASE("bad input and absurd options: one line naming the file and the cause,
   fs::remove_all(dir);
 }
 
-TEST_CASE("a non-manifold model is refused with exit 4 before anything is written") {
-  const fs::path dir = scratch_dir("fin");
-  const auto r = run_flowfold(std::string(FLOWFOLD_SOURCE_DIR) + "/tests/data/topology/fin.obj -o " + (dir / "x.pdf").string());
+TEST_CASE("a surface that cannot be made (NaN coordinates) is refused with exit 4 before anything is written") {
+  const fs::path dir = scratch_dir("nan");
+  const auto r = run_flowfold(std::string(FLOWFOLD_SOURCE_DIR) + "/tests/data/topology/nan.obj -o " + (dir / "x.pdf").string());
   CHECK(r.code == 4);
-  CHECK(r.out.find("fin.obj") != std::string::npos);
+  CHECK(r.out.find("nan.obj") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "x.pdf"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a non-manifold edge is split, not refused: three sheets on one edge print as two pieces") {
+  const fs::path dir = scratch_dir("fin");
+  const std::string net = (dir / "fin.json").string();
+  const auto r = run_flowfold(std::string(FLOWFOLD_SOURCE_DIR) + "/tests/data/topology/fin.obj -o " +
+                              (dir / "x.pdf").string() + " --net-json " + net);
+  CHECK(r.code == 0);
+  CHECK(fs::exists(dir / "x.pdf"));
+  const auto j = nlohmann::json::parse(read_file(net));
+  CHECK(j["pieces"].size() == 2);
+  CHECK(j["overlaps"] == 0);
   fs::remove_all(dir);
 }
