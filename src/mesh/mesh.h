@@ -28,6 +28,7 @@ struct Material {
   std::array<double, 3> texture_factor{1.0, 1.0, 1.0};
   TextureWrap wrap_u = TextureWrap::repeat;  ///< along the image's width
   TextureWrap wrap_v = TextureWrap::repeat;  ///< along the image's height
+  bool nearest = false;  ///< texels drawn as sharp squares (glTF magFilter NEAREST: pixel art), else smoothed
 };
 
 /// A triangle mesh. Faces are counter-clockwise seen from outside.

@@ -460,6 +460,7 @@ void convert_materials(const tinygltf::Model& model, const ReadContext& context,
         };
         m.wrap_u = wrap(model.samplers[sampler].wrapS);
         m.wrap_v = wrap(model.samplers[sampler].wrapT);
+        m.nearest = model.samplers[sampler].magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
       }
       int src = model.textures[tex].source;
       if (src >= 0 && src < static_cast<int>(model.images.size())) {

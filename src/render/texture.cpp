@@ -275,7 +275,7 @@ void TexturePainter::set_source(cairo_t* cr, int f, const std::array<Vec2, 3>& p
   cairo_pattern_t* pat = cairo_pattern_create_for_surface(s);
   cairo_pattern_set_matrix(pat, &mat);
   cairo_pattern_set_extend(pat, face_extend_[f]);
-  cairo_pattern_set_filter(pat, CAIRO_FILTER_GOOD);
+  cairo_pattern_set_filter(pat, mesh_.materials[m].nearest ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
   cairo_set_source(cr, pat);
   cairo_pattern_destroy(pat);
 }

@@ -420,3 +420,35 @@ TEST_CASE("textures: a real JPEG-textured OBJ (assimp's spider) prints its textu
   CHECK(compared >= 10000);
   CHECK(matched >= compared * 98 / 100);  // the rest: printed edge ids and lines over the faces
 }
+
+TEST_CASE("textures: a NEAREST sampler draws texels as sharp squares, the default smooths them") {
+  const Mesh box = load_mesh(FLOWFOLD_SOURCE_DIR "/examples/box_textured.gltf");
+  cairo_surface_t* tex = decode_png_bytes(box.materials[0].texture_bytes);
+  const int tw = cairo_image_surface_get_width(tex);
+  Mesh mesh = make_cube(1.0);
+  mesh.corner_uv.assign(mesh.num_faces(), {Eigen::Vector2f(0, 0), Eigen::Vector2f(1, 0), Eigen::Vector2f(0, 1)});
+  mesh.face_material.assign(mesh.num_faces(), 0);
+  for (bool nearest : {false, true}) {
+    Material m = box.materials[0];
+    m.nearest = nearest;
+    mesh.materials = {m};
+    const TexturePainter painter(mesh);
+    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 320, 320);
+    cairo_t* cr = cairo_create(img);
+    cairo_scale(cr, 4, 4);
+    painter.paint_face(cr, 0, {Vec2(0, 0), Vec2(80, 0), Vec2(0, 80)});  // 10 mm = 40 pixels per texel
+    cairo_destroy(cr);
+    // 0.1 texel inside texel (1, 1), towards its (0, 0) corner: bilinear blends in the neighbours there.
+    int sharp = 0, samples = 0;
+    for (int j = 1; j < 3; ++j)
+      for (int i = 1; i < 3; ++i) {
+        const int x = static_cast<int>((i + 0.1) * 80.0 / tw * 4), y = static_cast<int>((j + 0.1) * 80.0 / tw * 4);
+        ++samples;
+        if (close(pixel(img, x, y), pixel(tex, i, j), 3)) ++sharp;
+      }
+    cairo_surface_destroy(img);
+    CAPTURE(nearest);
+    CHECK(sharp == (nearest ? samples : 0));
+  }
+  cairo_surface_destroy(tex);
+}
