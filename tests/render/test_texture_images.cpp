@@ -452,3 +452,80 @@ TEST_CASE("textures: a NEAREST sampler draws texels as sharp squares, the defaul
   }
   cairo_surface_destroy(tex);
 }
+
+namespace {
+
+std::string base64(const std::vector<unsigned char>& b) {
+  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < b.size(); i += 3) {
+    const uint32_t n = (uint32_t{b[i]} << 16) | (i + 1 < b.size() ? uint32_t{b[i + 1]} << 8 : 0) |
+                       (i + 2 < b.size() ? uint32_t{b[i + 2]} : 0);
+    out += abc[(n >> 18) & 63];
+    out += abc[(n >> 12) & 63];
+    out += i + 1 < b.size() ? abc[(n >> 6) & 63] : '=';
+    out += i + 2 < b.size() ? abc[n & 63] : '=';
+  }
+  return out;
+}
+
+/// One triangle with two UV sets (TEXCOORD_1 = TEXCOORD_0 / 2 + 0.25) and `texture_info` as its material's
+/// baseColorTexture, written as a .gltf with embedded buffer and image.
+std::string two_uv_gltf(const std::string& texture_info, const std::vector<unsigned char>& png) {
+  const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const float uv0[6] = {0, 0, 1, 0, 0, 1};
+  float uv1[6];
+  for (int k = 0; k < 6; ++k) uv1[k] = uv0[k] / 2 + 0.25f;
+  std::vector<unsigned char> buf(sizeof pos + sizeof uv0 + sizeof uv1);
+  std::memcpy(buf.data(), pos, sizeof pos);
+  std::memcpy(buf.data() + sizeof pos, uv0, sizeof uv0);
+  std::memcpy(buf.data() + sizeof pos + sizeof uv0, uv1, sizeof uv1);
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1,"TEXCOORD_1":2},"material":0}]}],
+"materials":[{"name":"two","pbrMetallicRoughness":{"baseColorTexture":)" + texture_info + R"(}}],
+"textures":[{"source":0}],"images":[{"uri":"data:image/png;base64,)" + base64(png) + R"("}],
+"buffers":[{"byteLength":84,"uri":"data:application/octet-stream;base64,)" + base64(buf) + R"("}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":24},
+{"buffer":0,"byteOffset":60,"byteLength":24}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+{"bufferView":1,"componentType":5126,"count":3,"type":"VEC2"},{"bufferView":2,"componentType":5126,"count":3,"type":"VEC2"}]})";
+}
+
+}  // namespace
+
+TEST_CASE("textures: the base-colour texture's texCoord picks the UV set; KHR_texture_transform's overrides it") {
+  const Mesh box = load_mesh(FLOWFOLD_SOURCE_DIR "/examples/box_textured.gltf");
+  CutterTempDir dir("texcoord");
+  struct Case {
+    std::string info;
+    Eigen::Vector2f corner1;  // UV of the second corner, (1, 0) in TEXCOORD_0
+    bool warns;
+  };
+  const std::vector<Case> cases = {
+      {R"({"index":0})", {1, 0}, false},
+      {R"({"index":0,"texCoord":1})", {0.75f, 0.25f}, false},
+      {R"({"index":0,"extensions":{"KHR_texture_transform":{"texCoord":1,"offset":[0.5,0]}}})", {1.25f, 0.25f}, false},
+      {R"({"index":0,"texCoord":2})", {0, 0}, true},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.info);
+    const std::string path = dir.file("two.gltf");
+    std::ofstream(path) << two_uv_gltf(c.info, box.materials[0].texture_bytes);
+    LoadInfo info;
+    const Mesh mesh = load_mesh(path, LoadOptions{}, info);
+    bool warned = false;
+    for (const std::string& w : info.warnings) warned = warned || w.find("TEXCOORD_2") != std::string::npos;
+    CHECK(warned == c.warns);
+    if (c.warns) {
+      CHECK_FALSE(mesh.has_uv());
+      continue;
+    }
+    REQUIRE(mesh.has_uv());
+    REQUIRE(mesh.num_faces() == 1);
+    // The reader may start the triangle at another corner: find the corner at position (1, 0, 0).
+    int k = 0;
+    while (k < 3 && (mesh.positions[mesh.faces[0][k]] - Vec3(1, 0, 0)).norm() > 1e-9) ++k;
+    REQUIRE(k < 3);
+    CHECK((mesh.corner_uv[0][k] - c.corner1).norm() < 1e-6f);
+  }
+}
