@@ -12,6 +12,19 @@
 using namespace flowfold;
 using flowfold::test::check_is_net_of_its_shape;
 
+namespace {
+// Iteration budgets only, so the runs are reproducible whatever the machine's load.
+UnfoldPolicyOptions budgeted(const std::string& method, long tabu_iterations) {
+  UnfoldPolicyOptions options;
+  options.method = method;
+  options.tabu.time_limit = 0;
+  options.tabu.max_iterations = tabu_iterations;
+  options.approx_time_limit = 0;
+  options.step_max_iterations = 1500;
+  return options;
+}
+}  // namespace
+
 
 TEST_CASE("segmentation of a net with overlaps: several pieces, each overlap-free, every face once") {
   const Mesh mesh = make_spiky_sphere(2, 0.5, 2.0, 7);
@@ -38,12 +51,7 @@ TEST_CASE("segmentation of a net with overlaps: several pieces, each overlap-fre
 TEST_CASE("auto is never worse than tabu alone on the same seed and budget") {
   for (const Mesh& mesh : {make_icosphere(2), make_bumpy_sphere(2, 0.3, 3.0), make_spiked_tetrahedron(2.0)}) {
     const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-    UnfoldPolicyOptions options;
-    options.tabu.time_limit = 0;
-    options.tabu.max_iterations = 3000;
-    options.approx_time_limit = 0;
-    options.step_max_iterations = 1500;
-    options.method = "tabu";
+    UnfoldPolicyOptions options = budgeted("tabu", 3000);
     const UnfoldOutcome tabu = unfold_mesh(mesh, topo, options);
     options.method = "auto";
     const UnfoldOutcome automatic = unfold_mesh(mesh, topo, options);
@@ -101,12 +109,7 @@ TEST_CASE("auto approximates only the piece Tabu failed on; the open piece keeps
   // could not run (open surface); per piece it runs on the closed spiked tetrahedron.
   const Mesh mesh = side_by_side(make_open_cylinder(0.5, 1.0, 12, 3), make_spiked_tetrahedron(2.0), {6, 0, 0});
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-  UnfoldPolicyOptions options;
-  options.tabu.time_limit = 0;
-  options.tabu.max_iterations = 2000;
-  options.approx_time_limit = 0;
-  options.step_max_iterations = 1500;
-  options.method = "tabu";
+  UnfoldPolicyOptions options = budgeted("tabu", 2000);
   const UnfoldOutcome tabu = unfold_mesh(mesh, topo, options);
   REQUIRE_FALSE(tabu.overlap_free);
   REQUIRE(tabu.net.pieces.size() == 2);
