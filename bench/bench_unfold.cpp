@@ -1,7 +1,7 @@
 // Benchmark of Tabu Unfolding (not a timed test): generated meshes at several sizes, several seeds, plain
 // Tabu (the paper's) against our defaults (fast_tabu_options) in the same run. Every reported success is a
 // net verified by check_net (brute-force overlap count, lengths, orientation, hinges).
-//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|both|all|new|order|A,B,...] [--progress]
+//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-sK|both|all|new|order|A,B,...] [--progress]
 //                [--model FILE]... (real models instead of the generated ones)
 // Prints a Markdown table: mesh, faces, variant, successes/seeds, median seconds and iterations (successes only).
 #include <algorithm>
@@ -60,6 +60,8 @@ void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.root_at_partner = false;
   if (variant.rfind("fast-p", 0) == 0) opt.partner_percent = std::atoi(variant.c_str() + 6);  // fast-p50
   if (variant == "fast-bottom-up") opt.cheap_first = false;
+  if (variant == "fast-nostall") opt.stall_factor = 0;
+  if (variant.rfind("fast-s", 0) == 0 && variant != "fast-nostall") opt.stall_factor = std::atol(variant.c_str() + 6);  // fast-s200
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.skip_hopeless = false;
 }
 
@@ -122,12 +124,12 @@ int main(int argc, char** argv) {
                               : std::vector<std::string>{v};
     } else {
       std::fprintf(stderr, "usage: bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] "
-                           "[--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|both|all|new|order|A,B,...] [--progress] [--model FILE]...\n");
+                           "[--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-sK|both|all|new|order|A,B,...] [--progress] [--model FILE]...\n");
       return 2;
     }
   }
-  std::printf("| mesh | faces | variant | success | median s | median iterations | placed / iteration | initial overlaps |\n");
-  std::printf("| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: |\n");
+  std::printf("| mesh | faces | variant | success | median s | median iterations | placed / iteration | initial overlaps | stalled | longest stall / faces |\n");
+  std::printf("| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   std::vector<std::pair<std::string, int>> jobs;
   if (models.empty())
     for (const auto& name : meshes)
@@ -140,7 +142,8 @@ int main(int argc, char** argv) {
       const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
       for (const auto& variant : variants) {
         std::vector<double> secs, iters, initial, placed;
-        int ok = 0;
+        int ok = 0, stalled = 0;
+        double stall_ratio = 0.0;  // longest stall / faces, most over the solved seeds
         for (int seed = 1; seed <= seeds; ++seed) {
           TabuOptions opt = variant == "plain" || variant == "plain-order" ? TabuOptions{} : fast_tabu_options();
           apply_variant(variant, opt);
@@ -156,6 +159,7 @@ int main(int argc, char** argv) {
           const TabuResult r = tabu_unfold(mesh, topo, opt);
           const NetCheck check = check_net(mesh, topo, r.net);
           initial.push_back(r.initial_overlaps);
+          stalled += r.stalled;
           if (!check.ok) {
             std::fprintf(stderr, "%s %d seed %d: net check failed: %s\n", name.c_str(), mesh.num_faces(), seed,
                          check.problems.empty() ? "?" : check.problems[0].c_str());
@@ -166,10 +170,12 @@ int main(int argc, char** argv) {
             secs.push_back(r.seconds);
             iters.push_back(static_cast<double>(r.iterations));
             placed.push_back(static_cast<double>(r.faces_placed) / std::max(1L, r.iterations));
+            stall_ratio = std::max(stall_ratio, static_cast<double>(r.longest_stall) / mesh.num_faces());
           }
         }
-        std::printf("| %s | %d | %s | %d/%d | %.3f | %.0f | %.0f | %.0f |\n", name.c_str(), mesh.num_faces(),
-                    variant.c_str(), ok, seeds, median(secs), median(iters), median(placed), median(initial));
+        std::printf("| %s | %d | %s | %d/%d | %.3f | %.0f | %.0f | %.0f | %d | %.2f |\n", name.c_str(), mesh.num_faces(),
+                    variant.c_str(), ok, seeds, median(secs), median(iters), median(placed), median(initial), stalled,
+                    stall_ratio);
         std::fflush(stdout);
       }
     }

@@ -84,10 +84,18 @@ class Solver {
     long iterations = 0, since_best = 0;
     int run_best = index_->total();
     auto next_report = start_;
+    piece_best_ = piece_count_;
+    long last_gain = 0;                 // iteration at which some piece's best count last fell
+    auto last_gain_time = start_;
     while (index_->total() > 0) {
       if (opt_.max_iterations > 0 && iterations >= opt_.max_iterations) break;
       const auto now = Clock::now();
       if (opt_.time_limit > 0 && seconds_since_start(now) >= opt_.time_limit) break;
+      if (opt_.stall_factor > 0 && iterations - last_gain >= opt_.stall_factor * overlapping_piece_faces_ &&
+          (opt_.time_limit <= 0 || std::chrono::duration<double>(now - last_gain_time).count() >= opt_.stall_seconds)) {
+        result.stalled = true;
+        break;
+      }
       if (opt_.progress && now >= next_report) {
         next_report = now + std::chrono::milliseconds(250);
         const double frac = opt_.time_limit > 0 ? seconds_since_start(now) / opt_.time_limit
@@ -96,7 +104,13 @@ class Solver {
         opt_.progress("tabu", frac, "overlaps " + std::to_string(index_->total()));
       }
       ++iterations;
-      iterate();
+      const int c = iterate();
+      if (piece_count_[c] < piece_best_[c]) {
+        piece_best_[c] = piece_count_[c];
+        result.longest_stall = std::max(result.longest_stall, iterations - 1 - last_gain);
+        last_gain = iterations;
+        if (opt_.stall_factor > 0 && opt_.time_limit > 0) last_gain_time = Clock::now();
+      }
       if (index_->total() < run_best) {
         run_best = index_->total();
         since_best = 0;
@@ -112,6 +126,7 @@ class Solver {
         since_best = 0;
       }
     }
+    result.longest_stall = std::max(result.longest_stall, iterations - last_gain);  // the last stretch too
     save_if_best();
     result.net = std::move(best_net_);
     result.overlaps = best_total_;
@@ -133,6 +148,14 @@ class Solver {
     tree_ = std::make_unique<UnfoldTree>(mesh_, topo_, parent);
     index_ = std::make_unique<OverlapIndex>(all_faces_, tree_->all_corners(), component_, cell_);
     tabu_.clear();
+    // Overlaps per piece (pairs never cross pieces), then kept up to date move by move in iterate().
+    piece_count_.assign(comp_faces_.size(), 0);
+    for (int f : index_->overlapping_faces()) piece_count_[component_[f]] += index_->count(f);
+    overlapping_piece_faces_ = 0;
+    for (size_t c = 0; c < comp_faces_.size(); ++c) {
+      piece_count_[c] /= 2;
+      if (piece_count_[c] > 0) overlapping_piece_faces_ += static_cast<long>(comp_faces_[c].size());
+    }
   }
 
   std::vector<int> start_tree() {
@@ -177,9 +200,11 @@ class Solver {
     best_net_ = tree_->to_net(mesh_);
   }
 
-  void iterate() {
+  // One Tabu step on the piece of a random overlapping face; returns that piece.
+  int iterate() {
     const auto& overlapping = index_->overlapping_faces();
     const int f = overlapping[rng_.below(overlapping.size())];
+    const int piece = component_[f];
     const auto& comp = comp_faces_[component_[f]];
     // Reroot at a random face other than f, so f can move.
     int r = -1;
@@ -257,15 +282,23 @@ class Solver {
     }
     if (best_v < 0) {
       if (blocked > 0) tabu_.clear();  // every move was tabu
-      return;
+      return piece;
     }
     if (best_delta > 0) save_if_best();  // about to leave a local minimum
     const int old_parent = tree_->parent(best_v);
     const auto& side = tree_->split(best_v);
     tree_->place_split(best_k, placed_);
+    const int before = index_->total();
     index_->update(side.faces, placed_);
     tree_->commit_split(best_k, placed_);
     tabu_.push(best_v, old_parent);
+    // Only this piece's faces moved, so the change of the total is this piece's change.
+    const int was = piece_count_[piece];
+    piece_count_[piece] += index_->total() - before;
+    const long n = static_cast<long>(comp_faces_[piece].size());
+    if (was > 0 && piece_count_[piece] == 0) overlapping_piece_faces_ -= n;
+    if (was == 0 && piece_count_[piece] > 0) overlapping_piece_faces_ += n;
+    return piece;
   }
 
   const Mesh& mesh_;
@@ -287,6 +320,9 @@ class Solver {
   int best_total_ = INT_MAX;
   long faces_placed_ = 0;
   Net best_net_;
+  std::vector<int> piece_count_;        // overlapping pairs per piece, now
+  std::vector<int> piece_best_;         // fewest per piece so far (stall rule)
+  long overlapping_piece_faces_ = 0;    // faces of the pieces with piece_count_ > 0
 };
 
 }  // namespace
@@ -311,6 +347,9 @@ TabuOptions fast_tabu_options() {
   o.cheap_first = true;
   o.skip_hopeless = true;
   o.root_at_partner = true;
+  // Solved runs of the bench models went at most 2.2·n iterations without a gain (docs/benchmarks.md).
+  o.stall_factor = 50;
+  o.stall_seconds = 2.0;
   return o;
 }
 

@@ -50,6 +50,12 @@ struct TabuOptions {
   /// Rebuild the piece's preorder after every reroot (O(n) per iteration), as before subtree sizes were
   /// kept up to date; the same moves either way, so this is only there to measure the difference.
   bool rebuild_order = false;
+  /// Stall rule: stop when no piece's best overlap count has improved for stall_factor · n iterations, n the
+  /// faces of the pieces that still overlap (and, only when time_limit > 0, for at least stall_seconds of
+  /// wall clock too, so fast small pieces get a fair chance). 0 = off. Iteration-only runs never read the
+  /// clock for it, so they stay deterministic.
+  long stall_factor = 0;
+  double stall_seconds = 0.0;
   ProgressCallback progress;     ///< called about 4 times a second with stage "tabu"
 };
 
@@ -64,6 +70,8 @@ struct TabuResult {
   int restarts = 0;
   int initial_overlaps = 0;      ///< of the start tree that was used
   long faces_placed = 0;         ///< faces placed while evaluating candidate moves (the main cost; exact)
+  bool stalled = false;          ///< stopped by the stall rule (not by success or the budget)
+  long longest_stall = 0;        ///< most iterations in a row without any piece's best improving (the last stretch included)
   Net net;                       ///< the best net seen (fewest overlaps); net.overlaps == overlaps
 };
 

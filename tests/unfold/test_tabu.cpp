@@ -29,7 +29,85 @@ std::vector<std::pair<std::string, Mesh>> test_meshes() {
   return m;
 }
 
+// An open fan of k triangles around the origin whose corner angles there add up to more than 2π (a wavy
+// saddle rim). Its dual graph is a cycle, so every spanning tree cuts one spoke and lays all k triangles
+// around the centre one after the other: they wrap more than a full turn and must overlap. No net of it is
+// overlap-free.
+Mesh make_saddle_fan(int k, double wave) {
+  Mesh mesh;
+  mesh.positions.emplace_back(0.0, 0.0, 0.0);
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < k; ++i) {
+    const double phi = 2.0 * pi * i / k;
+    mesh.positions.emplace_back(std::cos(phi), std::sin(phi), wave * std::sin(3.0 * phi));
+  }
+  for (int i = 0; i < k; ++i) mesh.add_face(0, 1 + i, 1 + (i + 1) % k);
+  return mesh;
+}
+
+double angle_sum_at_centre(const Mesh& mesh) {
+  double sum = 0.0;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const Vec3 a = mesh.corner(f, 1) - mesh.corner(f, 0), b = mesh.corner(f, 2) - mesh.corner(f, 0);
+    sum += std::atan2(a.cross(b).norm(), a.dot(b));
+  }
+  return sum;
+}
+
 }  // namespace
+
+TEST_CASE("the stall rule stops Tabu well before the budget on a piece that cannot be solved") {
+  const Mesh mesh = make_saddle_fan(40, 1.0);
+  REQUIRE(angle_sum_at_centre(mesh) > 2.5 * std::acos(-1.0));  // wraps more than 1¼ turns: always overlaps
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  const long budget = 200000;
+  long first_iterations = -1;
+  for (int repeat = 0; repeat < 2; ++repeat) {
+    TabuOptions opt = fast_tabu_options();
+    REQUIRE(opt.stall_factor > 0);
+    opt.seed = 7;
+    opt.time_limit = 0;  // iterations only: the stall rule must not read the clock
+    opt.max_iterations = budget;
+    const TabuResult r = tabu_unfold(mesh, topo, opt);
+    CHECK(r.stalled);
+    CHECK_FALSE(r.overlap_free);
+    CHECK(r.iterations >= opt.stall_factor * mesh.num_faces());  // not before the stretch was over
+    CHECK(r.iterations < budget / 10);
+    CHECK(r.longest_stall >= opt.stall_factor * mesh.num_faces());
+    const NetCheck check = check_net(mesh, topo, r.net);
+    CHECK(check.ok);
+    CHECK(check.mirrored == 0);
+    CHECK(check.max_length_error <= 1e-9);
+    CHECK(check.overlaps == r.overlaps);  // the best net's count is exact
+    CHECK(r.overlaps > 0);
+    if (repeat == 0) first_iterations = r.iterations;
+    else CHECK(r.iterations == first_iterations);  // deterministic for a seed and an iteration budget
+  }
+}
+
+TEST_CASE("the stall rule never fires on a piece that is being solved, and off means off") {
+  const Mesh mesh = make_saddle_fan(40, 1.0);
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  TabuOptions off = fast_tabu_options();
+  off.stall_factor = 0;
+  off.time_limit = 0;
+  off.max_iterations = 5000;
+  const TabuResult r = tabu_unfold(mesh, topo, off);
+  CHECK_FALSE(r.stalled);
+  CHECK(r.iterations == off.max_iterations);
+  // A solvable mesh: solved with the rule on, never stopped by it.
+  const Mesh bumpy = make_bumpy_sphere(2, 0.3, 5.0);
+  const Topology bt = build_topology(bumpy.num_vertices(), bumpy.faces);
+  TabuOptions on = fast_tabu_options();
+  on.time_limit = 0;
+  on.max_iterations = 20000;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    on.seed = seed;
+    const TabuResult b = tabu_unfold(bumpy, bt, on);
+    CHECK(b.overlap_free);
+    CHECK_FALSE(b.stalled);
+  }
+}
 
 TEST_CASE("every Tabu net is valid, and overlap-free is confirmed by brute force") {
   int solved = 0, runs = 0;
