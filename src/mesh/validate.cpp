@@ -153,14 +153,39 @@ void unite_across(const Mesh& mesh, int f, int k, int g, int kg, UnionFind& corn
   }
 }
 
-// The fan of each face corner: corners around one vertex joined through manifold edges, and through the
-// wedge pairs of non-manifold edges, share a class. Returns the class root per corner 3f + k.
-std::vector<int> corner_fans(const Mesh& mesh, const Topology& topo) {
+// Where a surface is pinched along a non-manifold edge (one fan around its end passes through it more than
+// once), splitting fans cannot separate its sides. Cutting, for every side but those of its first wedge pair
+// (or its first side), that face's other edge at the edge's first vertex isolates the side there, so the
+// next split gives it its own copy of that vertex. Marks those face edges (3f + k) in `cut`.
+void mark_pinch_cuts(const Mesh& mesh, const Topology& topo, std::vector<char>& cut) {
+  for (const Edge& e : topo.edges) {
+    if (!is_non_manifold(e)) continue;
+    const auto pairs = wedge_pairs(mesh, e);
+    std::vector<std::array<int, 2>> keep;
+    if (!pairs.empty()) keep = {pairs[0][0], pairs[0][1]};
+    else keep = {e.sides[0]};
+    for (const auto& side : e.sides) {
+      if (std::find(keep.begin(), keep.end(), side) != keep.end()) continue;
+      const auto [f, k] = side;
+      // Edge k runs from corner k to k + 1; the face's other edge at e.v0 is the one before or after it.
+      const int other = mesh.faces[f][k] == e.v0 ? (k + 2) % 3 : (k + 1) % 3;
+      cut[3 * f + other] = 1;
+    }
+  }
+}
+
+// The fan of each face corner: corners around one vertex joined through manifold edges (except those marked
+// in `cut`), and through the wedge pairs of non-manifold edges, share a class. Returns the class root per
+// corner 3f + k.
+std::vector<int> corner_fans(const Mesh& mesh, const Topology& topo, const std::vector<char>& cut) {
   const int nf = mesh.num_faces();
   UnionFind corners(3 * nf);
   for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      if (topo.neighbor[f][k] >= 0) unite_across(mesh, f, k, topo.neighbor[f][k], topo.neighbor_edge[f][k], corners);
+    for (int k = 0; k < 3; ++k) {
+      const int n = topo.neighbor[f][k];
+      if (n < 0 || cut[3 * f + k] || cut[3 * n + topo.neighbor_edge[f][k]]) continue;
+      unite_across(mesh, f, k, n, topo.neighbor_edge[f][k], corners);
+    }
   for (const Edge& e : topo.edges)
     if (is_non_manifold(e))
       for (const auto& [x, y] : wedge_pairs(mesh, e)) unite_across(mesh, x[0], x[1], y[0], y[1], corners);
@@ -205,8 +230,10 @@ NonManifold count_non_manifold(const Mesh& mesh, const Topology& topo) {
 // Gives every fan (corner_fans) of a vertex its own copy of the vertex but the first. At a bow tie the fans
 // only touched at a point, which paper cannot hold together anyway; at a non-manifold edge each wedge pair
 // keeps its hinge and the edge becomes one edge per pair (a fin's edge a cut). Returns the vertices added.
-int split_fans(Mesh& mesh, const Topology& topo) {
-  const std::vector<int> fan = corner_fans(mesh, topo);
+int split_fans(Mesh& mesh, const Topology& topo, bool cut_pinches) {
+  std::vector<char> cut(3 * mesh.faces.size(), 0);
+  if (cut_pinches) mark_pinch_cuts(mesh, topo, cut);
+  const std::vector<int> fan = corner_fans(mesh, topo, cut);
   std::vector<int> first_fan(mesh.num_vertices(), -1);
   for (int f = 0; f < mesh.num_faces(); ++f)
     for (int c = 0; c < 3; ++c)
@@ -342,9 +369,15 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
   r.non_manifold_edges = found.edges;
   r.non_manifold_vertices = found.vertices;
   if (found.edges > 0 || found.vertices > 0) {
-    r.split_vertices = split_fans(m, topo);
+    r.split_vertices = split_fans(m, topo, false);
     topo = build_topology(m.num_vertices(), m.faces);
-    const NonManifold left = count_non_manifold(m, topo);
+    NonManifold left = count_non_manifold(m, topo);
+    // Pinched edges: cut beside them and split again (each round separates at least one side per edge).
+    for (int round = 0; round < 4 && left.edges > 0; ++round) {
+      r.split_vertices += split_fans(m, topo, true);
+      topo = build_topology(m.num_vertices(), m.faces);
+      left = count_non_manifold(m, topo);
+    }
     r.non_manifold_edges_left = left.edges;
     r.non_manifold_vertices_left = left.vertices;
     if (left.edges > 0 || left.vertices > 0) found = left;  // name an offender that is still there

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "mesh/load.h"
+#include "mesh/topology.h"
 #include "mesh/validate.h"
 #include "mesh_test_util.h"
 
@@ -37,6 +38,31 @@ std::vector<fs::path> model_files(const fs::path& root) {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// The repairs only remove faces (degenerate, duplicate) and re-index corners (welded/split vertices, flips):
+// every kept face has the corner positions of an input face, and a surface said to be unfoldable has no
+// non-manifold edge left.
+void check_repair_keeps_geometry(const Mesh& input, const Mesh& repaired, const MeshReport& r) {
+  auto key = [](const Mesh& m, int f) {
+    std::array<std::array<double, 3>, 3> k;
+    for (int c = 0; c < 3; ++c) k[c] = {m.corner(f, c).x(), m.corner(f, c).y(), m.corner(f, c).z()};
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::vector<std::array<std::array<double, 3>, 3>> before;
+  for (int f = 0; f < input.num_faces(); ++f) before.push_back(key(input, f));
+  std::sort(before.begin(), before.end());
+  int missing = 0;
+  for (int f = 0; f < repaired.num_faces(); ++f) missing += !std::binary_search(before.begin(), before.end(), key(repaired, f));
+  CHECK(missing == 0);
+  CHECK(repaired.num_faces() == input.num_faces() - r.degenerate_faces - r.duplicate_faces);
+  if (r.unfoldable()) {
+    const Topology topo = build_topology(repaired.num_vertices(), repaired.faces);
+    int non_manifold = 0;
+    for (const Edge& e : topo.edges) non_manifold += e.sides.size() > 2;
+    CHECK(non_manifold == 0);
+  }
 }
 
 // The one file among `files` whose path ends with `suffix`, or empty.
@@ -107,7 +133,9 @@ TEST_CASE("every model of assimp-testmodels and openscad-testing-data (when FLOW
     CAPTURE(p.string());
     try {
       Mesh m = load_mesh(p.string());
+      const Mesh input = m;
       MeshReport r = validate_mesh(m, {});
+      check_repair_keeps_geometry(input, m, r);
       bool in_range = true;
       for (const Triangle& t : m.faces)
         for (int v : t) in_range = in_range && v >= 0 && v < m.num_vertices();
@@ -167,6 +195,21 @@ TEST_CASE("every model of assimp-testmodels and openscad-testing-data (when FLOW
     } catch (const InputError& e) {
       CHECK(std::string(e.what()).find(r.reason) != std::string::npos);
     }
+  }
+  // Non-manifold models split into manifold pieces: Wuson's bow ties, regr01's and the 2CylinderEngine's shared
+  // edges (some pinched: one fan passes an edge twice), the Stanford dragon at its lowest resolution.
+  for (const char* suffix : {"OBJ/WusonOBJ.obj", "OBJ/regr01.obj", "2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+                             "STL/3DSMaxExport.STL", "models/dragon_vrip_res4.ply"}) {
+    const std::string p = find(files, suffix);
+    if (p.empty()) continue;
+    CAPTURE(p);
+    Mesh m = load_mesh(p);
+    const MeshReport r = validate_mesh(m, {});
+    CHECK(r.non_manifold_edges + r.non_manifold_vertices > 0);
+    CHECK(r.split_vertices > 0);
+    CHECK(r.non_manifold_edges_left == 0);
+    CHECK(r.non_manifold_vertices_left == 0);
+    CHECK(r.unfoldable());
   }
   // Infinite coordinates are read and reported, so the model is refused as a surface.
   if (std::string inf = find(files, "BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"); !inf.empty()) {
