@@ -61,6 +61,7 @@ void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant.rfind("fast-p", 0) == 0) opt.partner_percent = std::atoi(variant.c_str() + 6);  // fast-p50
   if (variant == "fast-bottom-up") opt.cheap_first = false;
   if (variant == "fast-nostall") opt.stall_factor = 0;
+  if (variant.rfind("fast-w", 0) == 0) opt.worsen_limit = std::atoi(variant.c_str() + 6);  // fast-w20
   if (variant.rfind("fast-s", 0) == 0 && variant != "fast-nostall") opt.stall_factor = std::atol(variant.c_str() + 6);  // fast-s200
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.skip_hopeless = false;
 }
@@ -157,6 +158,9 @@ int main(int argc, char** argv) {
               if (tick++ % 4 == 0) std::fprintf(stderr, "  %.2f %s\n", fraction, detail.c_str());
             };
           const TabuResult r = tabu_unfold(mesh, topo, opt);
+          if (progress)
+            std::fprintf(stderr, "  seed %d: %ld iterations, %ld worsening moves adding %ld overlaps (most %d), %d left\n",
+                         seed, r.iterations, r.worsening_moves, r.worsening_added, r.worst_move, r.overlaps);
           const NetCheck check = check_net(mesh, topo, r.net);
           initial.push_back(r.initial_overlaps);
           stalled += r.stalled;

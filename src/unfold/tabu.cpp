@@ -135,6 +135,9 @@ class Solver {
     result.overlap_free = best_total_ == 0;
     result.iterations = iterations;
     result.faces_placed = faces_placed_;
+    result.worsening_moves = worsening_moves_;
+    result.worsening_added = worsening_added_;
+    result.worst_move = worst_move_;
     result.seconds = seconds_since_start(Clock::now());
     return result;
   }
@@ -284,7 +287,13 @@ class Solver {
       if (blocked > 0) tabu_.clear();  // every move was tabu
       return piece;
     }
-    if (best_delta > 0) save_if_best();  // about to leave a local minimum
+    if (opt_.worsen_limit > 0 && best_delta > opt_.worsen_limit) return piece;
+    if (best_delta > 0) {
+      save_if_best();  // about to leave a local minimum
+      ++worsening_moves_;
+      worsening_added_ += best_delta;
+      worst_move_ = std::max(worst_move_, best_delta);
+    }
     const int old_parent = tree_->parent(best_v);
     const auto& side = tree_->split(best_v);
     tree_->place_split(best_k, placed_);
@@ -319,6 +328,8 @@ class Solver {
   Clock::time_point start_;
   int best_total_ = INT_MAX;
   long faces_placed_ = 0;
+  long worsening_moves_ = 0, worsening_added_ = 0;
+  int worst_move_ = 0;
   Net best_net_;
   std::vector<int> piece_count_;        // overlapping pairs per piece, now
   std::vector<int> piece_best_;         // fewest per piece so far (stall rule)

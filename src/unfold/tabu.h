@@ -56,6 +56,9 @@ struct TabuOptions {
   /// clock for it, so they stay deterministic.
   long stall_factor = 0;
   double stall_seconds = 0.0;
+  /// A worsening move (no improving one was found) that adds more than this many overlaps is not made; the
+  /// iteration then changes nothing. 0 = every such move is made (the paper).
+  int worsen_limit = 0;
   ProgressCallback progress;     ///< called about 4 times a second with stage "tabu"
 };
 
@@ -70,6 +73,9 @@ struct TabuResult {
   int restarts = 0;
   int initial_overlaps = 0;      ///< of the start tree that was used
   long faces_placed = 0;         ///< faces placed while evaluating candidate moves (the main cost; exact)
+  long worsening_moves = 0;      ///< moves made that added overlaps (no improving move was found)
+  long worsening_added = 0;      ///< overlaps those moves added, in total
+  int worst_move = 0;            ///< most overlaps one move added
   bool stalled = false;          ///< stopped by the stall rule (not by success or the budget)
   long longest_stall = 0;        ///< most iterations in a row without any piece's best improving (the last stretch included)
   Net net;                       ///< the best net seen (fewest overlaps); net.overlaps == overlaps
