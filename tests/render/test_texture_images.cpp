@@ -15,6 +15,7 @@
 #include "layout/layout.h"
 #include "mesh/load.h"
 #include "render/cutter_test_util.h"
+#include "render/pixel_test_util.h"
 #include "render/image_decode.h"
 #include "render/render.h"
 #include "render/texture.h"
@@ -24,20 +25,6 @@ using namespace flowfold::testing;
 
 namespace {
 
-struct Rgb {
-  int r, g, b;
-};
-
-Rgb pixel(cairo_surface_t* s, int x, int y) {
-  cairo_surface_flush(s);
-  const unsigned char* data = cairo_image_surface_get_data(s);
-  const uint32_t p = *reinterpret_cast<const uint32_t*>(data + y * cairo_image_surface_get_stride(s) + 4 * x);
-  return {static_cast<int>((p >> 16) & 0xFF), static_cast<int>((p >> 8) & 0xFF), static_cast<int>(p & 0xFF)};
-}
-
-bool close(const Rgb& a, const Rgb& b, int tol) {
-  return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
-}
 
 /// A 16×16 JPEG of four solid 8×8 quadrants (one JPEG block each, so quality 100 keeps them flat), encoded
 /// here with libjpeg's compressor: `components` 1 (grey), 3 (RGB) or 4 (CMYK, stored inverted as Adobe does).

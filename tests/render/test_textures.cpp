@@ -9,6 +9,7 @@
 #include "mesh/load.h"
 #include "render/render.h"
 #include "render/cutter_test_util.h"
+#include "render/pixel_test_util.h"
 #include "render/texture.h"
 
 using namespace flowfold;
@@ -16,20 +17,6 @@ using namespace flowfold::testing;
 
 namespace {
 
-struct Rgb {
-  int r, g, b;
-};
-
-Rgb pixel(cairo_surface_t* s, int x, int y) {
-  cairo_surface_flush(s);
-  const unsigned char* data = cairo_image_surface_get_data(s);
-  const uint32_t p = *reinterpret_cast<const uint32_t*>(data + y * cairo_image_surface_get_stride(s) + 4 * x);
-  return {static_cast<int>((p >> 16) & 0xFF), static_cast<int>((p >> 8) & 0xFF), static_cast<int>(p & 0xFF)};
-}
-
-bool close(const Rgb& a, const Rgb& b, int tol) {
-  return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
-}
 
 cairo_surface_t* decode_png(const std::vector<unsigned char>& bytes) {
   struct Reader {
