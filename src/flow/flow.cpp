@@ -29,7 +29,7 @@ void check_surface(FlowKind kind, const Mesh& mesh) {
   }
   if (boundary_edges > 0 && flow_needs_closed(kind)) {
     throw TopologyError(mesh.source_path, name + " needs a closed surface (" + std::to_string(boundary_edges) +
-                                              " boundary edges); try --flow aef or --flow enaf");
+                                              " boundary edges); aef and enaf also run on open surfaces");
   }
   if (!flow_needs_genus0(kind)) return;
   std::vector<int> component;
@@ -49,7 +49,7 @@ void check_surface(FlowKind kind, const Mesh& mesh) {
   const int euler = vertices - topo.num_edges() + mesh.num_faces();
   if (euler != 2) {
     throw TopologyError(mesh.source_path, name + " needs a genus-0 surface (closed, no handles); this one has genus " +
-                                              std::to_string((2 - euler) / 2) + "; try --flow ccf2, aef or enaf");
+                                              std::to_string((2 - euler) / 2) + "; ccf2, aef and enaf run on any genus");
   }
 }
 
