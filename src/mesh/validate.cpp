@@ -175,23 +175,34 @@ void mark_pinch_cuts(const Mesh& mesh, const Topology& topo, std::vector<char>& 
 }
 
 // The fan of each face corner: corners around one vertex joined through manifold edges (except those marked
-// in `cut`), and through the wedge pairs of non-manifold edges, share a class. Returns the class root per
-// corner 3f + k.
-std::vector<int> corner_fans(const Mesh& mesh, const Topology& topo, const std::vector<char>& cut) {
+// in `cut`, when given), and with `join_wedge_pairs` through the wedge pairs of non-manifold edges, share a
+// class. Returns the class root per corner 3f + k.
+std::vector<int> corner_fans(const Mesh& mesh, const Topology& topo, const std::vector<char>* cut,
+                             bool join_wedge_pairs) {
   const int nf = mesh.num_faces();
   UnionFind corners(3 * nf);
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const int n = topo.neighbor[f][k];
-      if (n < 0 || cut[3 * f + k] || cut[3 * n + topo.neighbor_edge[f][k]]) continue;
+      if (n < 0 || (cut && ((*cut)[3 * f + k] || (*cut)[3 * n + topo.neighbor_edge[f][k]]))) continue;
       unite_across(mesh, f, k, n, topo.neighbor_edge[f][k], corners);
     }
-  for (const Edge& e : topo.edges)
-    if (is_non_manifold(e))
-      for (const auto& [x, y] : wedge_pairs(mesh, e)) unite_across(mesh, x[0], x[1], y[0], y[1], corners);
+  if (join_wedge_pairs)
+    for (const Edge& e : topo.edges)
+      if (is_non_manifold(e))
+        for (const auto& [x, y] : wedge_pairs(mesh, e)) unite_across(mesh, x[0], x[1], y[0], y[1], corners);
   std::vector<int> fan(3 * nf);
   for (int i = 0; i < 3 * nf; ++i) fan[i] = corners.find(i);
   return fan;
+}
+
+// Per vertex, the fan of the first corner (in face order) that uses it; -1 for unused vertices.
+std::vector<int> first_fan_of_vertex(const Mesh& mesh, const std::vector<int>& fan) {
+  std::vector<int> first(mesh.num_vertices(), -1);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c)
+      if (first[mesh.faces[f][c]] < 0) first[mesh.faces[f][c]] = fan[3 * f + c];
+  return first;
 }
 
 struct NonManifold {
@@ -209,19 +220,12 @@ NonManifold count_non_manifold(const Mesh& mesh, const Topology& topo) {
       out.first_edge = {e.v0, e.v1};
       out.first_edge_face = mesh.face_id[e.sides[0][0]];
     }
-  const int nf = mesh.num_faces();
-  UnionFind corners(3 * nf);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      if (topo.neighbor[f][k] >= 0) unite_across(mesh, f, k, topo.neighbor[f][k], topo.neighbor_edge[f][k], corners);
-  std::vector<int> root(mesh.num_vertices(), -1);
+  const std::vector<int> fan = corner_fans(mesh, topo, nullptr, false);
+  const std::vector<int> first = first_fan_of_vertex(mesh, fan);
   std::vector<char> bad(mesh.num_vertices(), 0);
-  for (int f = 0; f < nf; ++f)
-    for (int c = 0; c < 3; ++c) {
-      const int v = mesh.faces[f][c], fan = corners.find(3 * f + c);
-      if (root[v] < 0) root[v] = fan;
-      else if (root[v] != fan) bad[v] = 1;
-    }
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c)
+      if (fan[3 * f + c] != first[mesh.faces[f][c]]) bad[mesh.faces[f][c]] = 1;
   for (int v = 0; v < mesh.num_vertices(); ++v)
     if (bad[v] && out.vertices++ == 0) out.first_vertex = v;
   return out;
@@ -233,11 +237,8 @@ NonManifold count_non_manifold(const Mesh& mesh, const Topology& topo) {
 int split_fans(Mesh& mesh, const Topology& topo, bool cut_pinches) {
   std::vector<char> cut(3 * mesh.faces.size(), 0);
   if (cut_pinches) mark_pinch_cuts(mesh, topo, cut);
-  const std::vector<int> fan = corner_fans(mesh, topo, cut);
-  std::vector<int> first_fan(mesh.num_vertices(), -1);
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    for (int c = 0; c < 3; ++c)
-      if (first_fan[mesh.faces[f][c]] < 0) first_fan[mesh.faces[f][c]] = fan[3 * f + c];
+  const std::vector<int> fan = corner_fans(mesh, topo, &cut, true);
+  const std::vector<int> first_fan = first_fan_of_vertex(mesh, fan);
   std::vector<int> copy_of_fan(3 * mesh.num_faces(), -1);  // by fan root: the vertex its corners now use
   int added = 0;
   for (int f = 0; f < mesh.num_faces(); ++f)
