@@ -130,7 +130,7 @@ UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, c
   double worst = -1.0;
   for (std::size_t k = 0; k < failing.size(); ++k) {
     const int piece = failing[k];
-    const std::string label = failing.size() > 1 || tabu_net.pieces.size() > 1
+    const std::string label = tabu_net.pieces.size() > 1  // failing is a subset of the pieces
                                   ? "piece " + std::to_string(piece + 1) + " (" +
                                         std::to_string(tabu_net.pieces[piece].faces.size()) + " faces): "
                                   : "";
