@@ -250,9 +250,10 @@ std::vector<Draft> Layouter::build_drafts(double scale_mm) {
   const int np = static_cast<int>(net_->pieces.size());
   auto C = [&](int f, int k) -> Vec2 { return net_->corners[f][k % 3] * s; };
 
-  // One grid per piece holding its triangles and the tabs placed on it.
-  std::vector<PolygonGrid> grids;
+  // Two grids per piece of one extent: its triangles, and the tabs placed on it.
+  std::vector<PolygonGrid> grids, tab_grids;
   grids.reserve(np);
+  tab_grids.reserve(np);
   for (const NetPiece& piece : net_->pieces) {
     Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
     double edge_sum = 0;
@@ -266,6 +267,7 @@ std::vector<Draft> Layouter::build_drafts(double scale_mm) {
     const double nf = std::max<double>(1, piece.faces.size());
     const double cell = std::max({edge_sum / (3 * nf), std::sqrt((hi - lo).prod() / nf), 1e-6});
     grids.emplace_back(lo, hi, cell);
+    tab_grids.emplace_back(lo, hi, cell);
     for (int f : piece.faces) grids.back().add({C(f, 0), C(f, 1), C(f, 2)});
   }
 
@@ -275,8 +277,6 @@ std::vector<Draft> Layouter::build_drafts(double scale_mm) {
   // pairs with the fewest candidates clear of their piece choose first, so a pair with no alternative is
   // not blocked by the tab of one that had many.
   std::vector<std::array<std::optional<PlacedTab>, 2>> tab_of(pairs_.size());
-  std::vector<PolygonGrid> tab_grids = grids;
-  for (size_t p = 0; p < grids.size(); ++p) tab_grids[p].clear();
   const double max_angle = opt_.tab_angle * kPi / 180;
   struct Candidate {
     std::vector<Vec2> polygon;

@@ -55,13 +55,6 @@ void PolygonGrid::add(std::vector<Vec2> polygon) {
   seen_.push_back(0);
 }
 
-void PolygonGrid::clear() {
-  for (auto& cell : cells_) cell.clear();
-  polygons_.clear();
-  seen_.clear();
-  stamp_ = 0;
-}
-
 bool PolygonGrid::overlaps(const std::vector<Vec2>& polygon) const {
   int i0, j0, i1, j1;
   cell_range(polygon, i0, j0, i1, j1);

@@ -18,8 +18,6 @@ class PolygonGrid {
  public:
   PolygonGrid(const Vec2& lo, const Vec2& hi, double cell);
   void add(std::vector<Vec2> polygon);
-  /// Forgets every stored polygon (keeps the grid's extent and cell size).
-  void clear();
   /// True when `polygon` overlaps (more than touching) any stored polygon.
   bool overlaps(const std::vector<Vec2>& polygon) const;
 
