@@ -930,6 +930,7 @@ Sheets Layouter::run() {
       Net next = split_.net;
       next.pieces.clear();
       std::vector<int> source;
+      Net one = split_.net;  // split_.net with one piece at a time: copied once per round, not per piece
       for (size_t i = 0; i < locals.size(); ++i) {
         const NetPiece& piece = split_.net.pieces[i];
         if (need[i] >= 1) {
@@ -937,7 +938,6 @@ Sheets Layouter::run() {
           source.push_back(split_.source[i]);
           continue;
         }
-        Net one = split_.net;
         one.pieces = {piece};
         // By what it missed, and tighter each round: its faces may already fit the first tighter target.
         const double factor = std::min(need[i], 0.995) * std::pow(0.97, round);
