@@ -7,7 +7,6 @@
 #include "approx/hausdorff.h"
 #include "approx/sub_mesh.h"
 #include "core/error.h"
-#include "unfold/overlap_index.h"
 #include "unfold/segment.h"
 #include "unfold/tabu.h"
 
@@ -73,23 +72,6 @@ bool try_flow(const Mesh& mesh, const Topology& topo, FlowKind kind, const Unfol
   return true;
 }
 
-// The pieces of `net` (indices into net.pieces) with at least one overlap left, in order.
-std::vector<int> pieces_with_overlaps(const Mesh& mesh, const Net& net) {
-  std::vector<int> piece_of(net.num_faces(), -1), faces;
-  for (int k = 0; k < static_cast<int>(net.pieces.size()); ++k)
-    for (int f : net.pieces[k].faces) {
-      piece_of[f] = k;
-      faces.push_back(f);
-    }
-  const OverlapIndex index(faces, net.corners, piece_of, mean_edge_length(mesh) * net.scale);
-  std::vector<char> overlapping(net.pieces.size(), 0);
-  for (int f : index.overlapping_faces()) overlapping[piece_of[f]] = 1;
-  std::vector<int> out;
-  for (int k = 0; k < static_cast<int>(net.pieces.size()); ++k)
-    if (overlapping[k]) out.push_back(k);
-  return out;
-}
-
 // The flows of `auto` on one piece, closest first: the first exact net, else the smallest Hausdorff distance.
 bool best_approximation(const Mesh& mesh, const Topology& topo, const UnfoldPolicyOptions& options, double budget,
                         UnfoldOutcome& best, std::vector<std::string>& notes, long& iterations) {
@@ -117,12 +99,14 @@ bool best_approximation(const Mesh& mesh, const Topology& topo, const UnfoldPoli
 // closed surface can run on a closed piece even when the model has open parts, and the solved pieces keep
 // their exact nets); a piece no route unfolds is segmented. The approximation budget is shared out evenly
 // over the pieces still to do.
-UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, const UnfoldPolicyOptions& options,
-                                        std::vector<std::string>& notes) {
+UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, const std::vector<int>& piece_overlaps,
+                                        const UnfoldPolicyOptions& options, std::vector<std::string>& notes) {
   UnfoldOutcome out;
   out.net = tabu_net;
   if (out.net.positions.empty()) out.net.positions = mesh.positions;
-  const std::vector<int> failing = pieces_with_overlaps(mesh, tabu_net);
+  std::vector<int> failing;  // the pieces Tabu left overlapping, in order (its exact per-piece counts)
+  for (int k = 0; k < static_cast<int>(piece_overlaps.size()); ++k)
+    if (piece_overlaps[k] > 0) failing.push_back(k);
   const bool timed = options.approx_time_limit > 0.0;
   const auto t0 = Clock::now();
   bool segmented = false;
@@ -198,7 +182,9 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
 
   TabuOptions tabu = options.tabu;
   if (options.progress) tabu.progress = options.progress;
-  out = from_tabu(tabu_unfold(mesh, topo, tabu));
+  TabuResult tabu_result = tabu_unfold(mesh, topo, tabu);
+  const std::vector<int> piece_overlaps = std::move(tabu_result.piece_overlaps);
+  out = from_tabu(std::move(tabu_result));
   if (out.overlap_free || (method == "tabu" && !options.exact)) {
     out.seconds = seconds_since(t0);
     return out;
@@ -213,7 +199,7 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
     out.seconds = seconds_since(t0);
     return out;
   }
-  UnfoldOutcome best = approximate_failed_pieces(mesh, tabu_net, options, out.notes);
+  UnfoldOutcome best = approximate_failed_pieces(mesh, tabu_net, piece_overlaps, options, out.notes);
   best.notes = std::move(out.notes);
   best.iterations += out.iterations;
   best.seconds = seconds_since(t0);

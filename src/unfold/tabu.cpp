@@ -132,6 +132,7 @@ class Solver {
     result.overlaps = best_total_;
     result.net.overlaps = best_total_;
     result.net.method = "tabu";
+    for (const NetPiece& piece : result.net.pieces) result.piece_overlaps.push_back(best_piece_count_[component_[piece.root]]);
     result.overlap_free = best_total_ == 0;
     result.iterations = iterations;
     result.faces_placed = faces_placed_;
@@ -201,6 +202,7 @@ class Solver {
     if (index_->total() >= best_total_) return;
     best_total_ = index_->total();
     best_net_ = tree_->to_net(mesh_);
+    best_piece_count_ = piece_count_;
   }
 
   // One Tabu step on the piece of a random overlapping face; returns that piece.
@@ -333,6 +335,7 @@ class Solver {
   Net best_net_;
   std::vector<int> piece_count_;        // overlapping pairs per piece, now
   std::vector<int> piece_best_;         // fewest per piece so far (stall rule)
+  std::vector<int> best_piece_count_;   // piece_count_ when best_net_ was saved
   long overlapping_piece_faces_ = 0;    // faces of the pieces with piece_count_ > 0
 };
 

@@ -79,6 +79,7 @@ struct TabuResult {
   bool stalled = false;          ///< stopped by the stall rule (not by success or the budget)
   long longest_stall = 0;        ///< most iterations in a row without any piece's best improving (the last stretch included)
   Net net;                       ///< the best net seen (fewest overlaps); net.overlaps == overlaps
+  std::vector<int> piece_overlaps;  ///< overlapping pairs left in each of net.pieces (same order; exact)
 };
 
 /// Runs Tabu Unfolding on every component of `mesh` until no overlap is left or the budget is spent.

@@ -7,6 +7,7 @@
 #include "unfold/initial_tree.h"
 #include "unfold/net_check.h"
 #include "unfold/net_json.h"
+#include "unfold/overlap_index.h"
 #include "unfold/placement.h"
 #include "unfold/segment.h"
 #include "unfold/tabu.h"
@@ -208,5 +209,35 @@ TEST_CASE("hard meshes: the hand is a closed genus-0 limb mesh, the plate a clos
     CHECK(report.components[0].genus == genus);
     CHECK(mesh.num_faces() >= min_faces);
     CHECK(mesh.num_faces() <= max_faces);
+  }
+}
+
+TEST_CASE("Tabu's per-piece overlap counts of its best net equal a brute-force count of each piece") {
+  // Two spiky spheres side by side, a few iterations: both pieces are left overlapping, by different counts.
+  Mesh mesh = make_spiky_sphere(2, 0.4, 1.5, 3);
+  const Mesh other = make_spiky_sphere(2, 0.4, 1.5, 4);
+  const int nv = mesh.num_vertices();
+  for (const Vec3& p : other.positions) mesh.positions.push_back(p + Vec3(10, 0, 0));
+  for (const Triangle& t : other.faces) mesh.add_face(t[0] + nv, t[1] + nv, t[2] + nv);
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  for (const long budget : {1L, 5L, 200L}) {
+    CAPTURE(budget);
+    TabuOptions options = budget == 1 ? TabuOptions{} : fast_tabu_options();  // the paper's start overlaps most
+    options.time_limit = 0;
+    options.max_iterations = budget;
+    const TabuResult r = tabu_unfold(mesh, topo, options);
+    REQUIRE(r.piece_overlaps.size() == r.net.pieces.size());
+    int sum = 0;
+    for (std::size_t k = 0; k < r.net.pieces.size(); ++k) {
+      std::vector<int> piece(mesh.num_faces(), -1);
+      for (int f : r.net.pieces[k].faces) piece[f] = 0;
+      CHECK(r.piece_overlaps[k] == count_overlaps_brute_force(r.net.corners, piece));
+      sum += r.piece_overlaps[k];
+    }
+    CHECK(sum == r.overlaps);
+    if (budget == 1) {
+      CHECK(r.piece_overlaps[0] > 0);  // Steepest Edge trees overlap: the counts are not trivially zero
+      CHECK(r.piece_overlaps[1] > 0);
+    }
   }
 }
