@@ -79,9 +79,12 @@ int tinted_byte(int v, double factor) {
   return static_cast<int>(std::lround(255 * s));
 }
 
-std::string test_models() {
+/// `relative` under FLOWFOLD_TEST_MODELS (the fetched real models), or "" when that is unset or lacks it.
+std::string fetched_model(const std::string& relative) {
   const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
-  return env ? env : "";
+  if (!env || !*env) return "";
+  const std::string path = std::string(env) + "/" + relative;
+  return std::filesystem::exists(path) ? path : "";
 }
 
 }  // namespace
@@ -286,9 +289,8 @@ TEST_CASE("textures: UVs outside [0, 1] repeat, mirror or clamp as the material'
 }
 
 TEST_CASE("textures: KHR_texture_transform maps the UVs (glTF sample TextureTransformTest, when fetched)") {
-  const std::string root = test_models();
-  const std::string path = root + "/assimp-testmodels/root/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf";
-  if (root.empty() || !std::filesystem::exists(path)) {
+  const std::string path = fetched_model("assimp-testmodels/root/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf");
+  if (path.empty()) {
     MESSAGE("FLOWFOLD_TEST_MODELS not set or without the glTF sample: skipped");
     return;
   }
@@ -320,9 +322,8 @@ TEST_CASE("textures: KHR_texture_transform maps the UVs (glTF sample TextureTran
 }
 
 TEST_CASE("textures: a real JPEG-textured OBJ (assimp's spider) prints its texture at each face's UVs") {
-  const std::string root = test_models();
-  const std::string path = root + "/assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj";
-  if (root.empty() || !std::filesystem::exists(path)) {
+  const std::string path = fetched_model("assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj");
+  if (path.empty()) {
     MESSAGE("FLOWFOLD_TEST_MODELS not set or without assimp's spider: skipped");
     return;
   }
