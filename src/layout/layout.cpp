@@ -677,12 +677,13 @@ void Layouter::pack(const std::vector<Local>& locals, Packing packing) {
           at = best, bin_index = static_cast<int>(b), rotated = best_t;
         }
       }
-    }
-    for (int attempt = 0; attempt < 2 && !at; ++attempt) {
-      const bool t = attempt == 0 ? turn[i] : !turn[i];
-      const double w = t ? l.h : l.w, h = t ? l.w : l.h;
-      for (size_t b = 0; b < bins.size() && !at; ++b)
-        if ((at = try_bin(bins[b], w, h))) bin_index = static_cast<int>(b), rotated = t;
+    } else {
+      for (int attempt = 0; attempt < 2 && !at; ++attempt) {
+        const bool t = attempt == 0 ? turn[i] : !turn[i];
+        const double w = t ? l.h : l.w, h = t ? l.w : l.h;
+        for (size_t b = 0; b < bins.size() && !at; ++b)
+          if ((at = try_bin(bins[b], w, h))) bin_index = static_cast<int>(b), rotated = t;
+      }
     }
     for (int attempt = 0; attempt < 2 && !at; ++attempt) {
       const bool t = attempt == 0 ? turn[i] : !turn[i];
