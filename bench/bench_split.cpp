@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "layout/geometry2d.h"
 #include "layout/layout.h"
 #include "layout/split.h"
 #include "mesh/topology.h"
@@ -102,7 +103,7 @@ int main(int argc, char** argv) {
       so.pad = o.tab_width + 0.5;
       double area = 0;
       for (const auto& c : net.corners)
-        area += 0.5 * std::abs((c[1] - c[0]).x() * (c[2] - c[0]).y() - (c[1] - c[0]).y() * (c[2] - c[0]).x());
+        area += 0.5 * std::abs(cross2(c[0], c[1], c[2]));
       area *= so.scale * so.scale;
       std::printf("  parts: lower bound %d (face area / printable area)", static_cast<int>(std::ceil(area / (so.width * so.height))));
       const std::pair<SplitStrategy, const char*> strategies[] = {{SplitStrategy::BottomUp, "bottom-up"},

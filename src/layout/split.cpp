@@ -4,6 +4,7 @@
 #include <deque>
 #include <numeric>
 
+#include "layout/geometry2d.h"
 #include "unfold/metrics.h"
 
 namespace flowfold {
@@ -67,7 +68,7 @@ class Splitter {
     for (int i = n - 1; i >= 0; --i) {
       hull[i] = convex_hull(triangle(t.faces[i]));
       const auto& q = net_.corners[t.faces[i]];
-      area[i] = 0.5 * std::abs((q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x());
+      area[i] = 0.5 * std::abs(cross2(q[0], q[1], q[2]));
       if (!fits(hull[i])) {
         ++too_large;
         for (int c : t.children[i]) cut[c] = 1;
