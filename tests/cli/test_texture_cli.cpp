@@ -58,8 +58,8 @@ TEST_CASE("texture CLI: assimp's JPEG-textured spider prints to a PDF that embed
   CAPTURE(r.out);
   REQUIRE(r.code == 0);
   CHECK(r.out.find("texture") == std::string::npos);  // no texture warning
-  if (run_command("qpdf --check " + quoted(dir / "spider.pdf"), Stderr::kDiscard).code != 127)
-    CHECK(run_command("qpdf --check " + quoted(dir / "spider.pdf"), Stderr::kDiscard).code == 0);
+  const int qpdf = run_command("qpdf --check " + quoted(dir / "spider.pdf"), Stderr::kDiscard).code;
+  if (qpdf != 127) CHECK(qpdf == 0);  // 127: qpdf not installed
   // Many pages and faces, yet each image at most once, embedded as the JPEG itself.
   const std::vector<std::string> images = pdf_image_dicts(read_file(dir / "spider.pdf"));
   CAPTURE(images.size());
