@@ -1,5 +1,5 @@
 // Textures through the command line, as a user runs it: JPEG-textured models to PDF (each image embedded
-// once, read back by poppler's pdfimages), and a broken JPEG that gives one warning line and still a sheet.
+// once, found in the PDF's own image dictionaries), and a broken JPEG that gives one warning line and still a sheet.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
