@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "core/error.h"
+#include "core/file_extension.h"
 #include "layout/layout.h"
 #include "render/cutter_svg.h"
 #include "render/dxf_writer.h"
@@ -62,8 +63,7 @@ TabMode tab_mode(const std::string& s) {
 
 void write_sheets(const Mesh& mesh, const Net& net, const LayoutCliOptions& o, const std::string& out_path) {
   const Profile profile = load_profile(o.profile);
-  std::string ext = std::filesystem::path(out_path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lower_extension(out_path);
   const bool cutter_file = ext == ".dxf" || ext == ".plt" || (ext == ".svg" && profile.cutter.plain_svg);
   if (!cutter_file) output_format(out_path);  // an unknown extension fails before any work
   LayoutOptions lo;

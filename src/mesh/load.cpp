@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/file_extension.h"
 #include "mesh/readers.h"
 #include "mesh/text_scan.h"
 
@@ -19,12 +20,6 @@ namespace io {
 namespace {
 
 constexpr uintmax_t kMaxFileBytes = uintmax_t{2} << 30;
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 bool starts_with_word(std::string_view bytes, std::string_view word) {
   if (bytes.size() < word.size() || bytes.substr(0, word.size()) != word) return false;

@@ -17,6 +17,7 @@
 #include "core/reproducible_date.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_extension.h"
 #include "render/registration.h"
 #include "render/texture.h"
 
@@ -337,12 +338,6 @@ void render_png_page(const Page& page, const Profile& prof, const std::string& p
     cairo_surface_flush(surface);
     check_status(cairo_surface_write_to_png(surface, tmp.c_str()), path);
   });
-}
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
 }
 
 }  // namespace
