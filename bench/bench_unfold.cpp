@@ -113,9 +113,10 @@ int main(int argc, char** argv) {
       const std::string v = next();
       if (v.find(',') != std::string::npos) {  // a list: plain,fast-v2,fast
         variants.clear();
-        size_t a = 0;
-        for (size_t b; (b = v.find(',', a)) != std::string::npos; a = b + 1) variants.push_back(v.substr(a, b - a));
-        variants.push_back(v.substr(a));
+        size_t from = 0;
+        for (size_t to; (to = v.find(',', from)) != std::string::npos; from = to + 1)
+          variants.push_back(v.substr(from, to - from));
+        variants.push_back(v.substr(from));
         continue;
       }
       variants = v == "both"  ? std::vector<std::string>{"plain", "fast"}
