@@ -59,12 +59,15 @@ nlohmann::ordered_json to_json(const std::string& path, const LoadInfo& info, co
   j["non_manifold_edges_left"] = r.non_manifold_edges_left;
   j["non_manifold_vertices_left"] = r.non_manifold_vertices_left;
   j["orientable"] = r.orientable;
+  j["non_orientable_components"] = r.non_orientable_components;
   j["non_finite_vertices"] = r.non_finite_vertices;
   j["repaired"] = {{"flipped_faces", r.flipped_faces},
                    {"degenerate_faces", r.degenerate_faces},
                    {"duplicate_faces", r.duplicate_faces},
                    {"unused_vertices", r.unused_vertices},
-                   {"split_vertices", r.split_vertices}};
+                   {"split_vertices", r.split_vertices},
+                   {"orientation_cuts", r.orientation_cuts},
+                   {"orientation_cut_vertices", r.orientation_cut_vertices}};
   if (r.bbox.empty()) {
     j["bbox"] = nullptr;
   } else {
@@ -115,11 +118,20 @@ std::string to_text(const std::string& path, const LoadInfo& info, const Mesh& m
                                                std::to_string(r.non_manifold_vertices_left) + " left after the split"
                                          : std::string())
     << "\n";
-  o << "  orientable   " << (r.orientable ? "yes" : "no") << "\n";
+  o << "  orientable   " << (r.orientable ? "yes" : "no");
+  if (r.orientation_cuts > 0)
+    o << " after orientation cuts: " << r.non_orientable_components << " non-orientable component"
+      << (r.non_orientable_components == 1 ? "" : "s") << " (first conflict at input face "
+      << r.first_non_orientable_face << ") cut along " << r.orientation_cuts << " edges";
+  o << "\n";
   o << "  non-finite   " << r.non_finite_vertices << " vertices\n";
   o << "  repaired     " << r.flipped_faces << " faces flipped, " << r.degenerate_faces << " degenerate and "
     << r.duplicate_faces << " duplicate faces removed, " << r.unused_vertices << " unused vertices removed, "
-    << r.split_vertices << " vertices split where fans touch\n";
+    << r.split_vertices << " vertices split where fans touch";
+  if (r.orientation_cuts > 0)
+    o << ", " << r.orientation_cuts << " edges cut for orientation (" << r.orientation_cut_vertices
+      << " vertices added)";
+  o << "\n";
   if (!r.bbox.empty())
     o << "  bbox         " << vec(r.bbox.min) << " .. " << vec(r.bbox.max) << ", diagonal " << num(r.bbox.diagonal())
       << "\n";

@@ -231,13 +231,9 @@ NonManifold count_non_manifold(const Mesh& mesh, const Topology& topo) {
   return out;
 }
 
-// Gives every fan (corner_fans) of a vertex its own copy of the vertex but the first. At a bow tie the fans
-// only touched at a point, which paper cannot hold together anyway; at a non-manifold edge each wedge pair
-// keeps its hinge and the edge becomes one edge per pair (a fin's edge a cut). Returns the vertices added.
-int split_fans(Mesh& mesh, const Topology& topo, bool cut_pinches) {
-  std::vector<char> cut(3 * mesh.faces.size(), 0);
-  if (cut_pinches) mark_pinch_cuts(mesh, topo, cut);
-  const std::vector<int> fan = corner_fans(mesh, topo, &cut, true);
+// Gives every fan (`fan`, from corner_fans) of a vertex its own copy of the vertex but the first fan's, at the
+// same position. Returns the vertices added.
+int give_fans_own_vertices(Mesh& mesh, const std::vector<int>& fan) {
   const std::vector<int> first_fan = first_fan_of_vertex(mesh, fan);
   std::vector<int> copy_of_fan(3 * mesh.num_faces(), -1);  // by fan root: the vertex its corners now use
   int added = 0;
@@ -256,9 +252,18 @@ int split_fans(Mesh& mesh, const Topology& topo, bool cut_pinches) {
   return added;
 }
 
-// Makes each component's orientation consistent by breadth-first propagation over manifold edges; a conflict
-// means the component is non-orientable (a Möbius strip). Closed components end up with positive volume.
-void orient(Mesh& mesh, const Topology& topo, const std::vector<int>& comp, int ncomp, bool repair, MeshReport& r) {
+// Splits every non-manifold vertex into one vertex per fan. At a bow tie the fans only touched at a point,
+// which paper cannot hold together anyway; at a non-manifold edge each wedge pair keeps its hinge and the
+// edge becomes one edge per pair (a fin's edge a cut). Returns the vertices added.
+int split_fans(Mesh& mesh, const Topology& topo, bool cut_pinches) {
+  std::vector<char> cut(3 * mesh.faces.size(), 0);
+  if (cut_pinches) mark_pinch_cuts(mesh, topo, cut);
+  return give_fans_own_vertices(mesh, corner_fans(mesh, topo, &cut, true));
+}
+
+// Breadth-first orientation walk over manifold edges from the first face of each component: flip[f] is 1
+// when f must be reversed to agree with the face the walk reached it from.
+std::vector<int> orientation_walk(const Mesh& mesh, const Topology& topo) {
   const int nf = mesh.num_faces();
   std::vector<int> flip(nf, -1);
   std::vector<int> queue;
@@ -267,26 +272,67 @@ void orient(Mesh& mesh, const Topology& topo, const std::vector<int>& comp, int 
     flip[seed] = 0;
     queue.assign(1, seed);
     for (size_t q = 0; q < queue.size(); ++q) {
-      int f = queue[q];
+      const int f = queue[q];
       for (int k = 0; k < 3; ++k) {
-        int n = topo.neighbor[f][k];
-        if (n < 0) continue;
-        int kn = topo.neighbor_edge[f][k];
+        const int n = topo.neighbor[f][k];
+        if (n < 0 || flip[n] >= 0) continue;
         // Consistent neighbours traverse the shared edge in opposite directions.
-        bool same_direction = mesh.faces[f][k] == mesh.faces[n][kn];
-        int want = flip[f] ^ (same_direction ? 1 : 0);
-        if (flip[n] < 0) {
-          flip[n] = want;
-          queue.push_back(n);
-        } else if (flip[n] != want && r.components[comp[n]].orientable) {
-          r.components[comp[n]].orientable = false;
-          r.orientable = false;
-          int id = mesh.face_id[n];
-          if (r.first_non_orientable_face < 0 || id < r.first_non_orientable_face) r.first_non_orientable_face = id;
-        }
+        flip[n] = flip[f] ^ (mesh.faces[f][k] == mesh.faces[n][topo.neighbor_edge[f][k]] ? 1 : 0);
+        queue.push_back(n);
       }
     }
   }
+  return flip;
+}
+
+// True when f's edge k and the face across it disagree after the flips of orientation_walk: the walk met
+// itself there with the other orientation. \pre topo.neighbor[f][k] >= 0.
+bool orientation_conflict(const Mesh& mesh, const Topology& topo, const std::vector<int>& flip, int f, int k) {
+  const int n = topo.neighbor[f][k];
+  const bool same_direction = mesh.faces[f][k] == mesh.faces[n][topo.neighbor_edge[f][k]];
+  return (flip[f] ^ flip[n]) != (same_direction ? 1 : 0);
+}
+
+// A non-orientable component (a Möbius strip) cannot be printed on one side of the paper in one piece. Cuts
+// every edge where the orientation walk meets a conflict: its two faces get their own copies of its ends
+// (give_fans_own_vertices), so it becomes a boundary and the walk's tree holds each piece together with one
+// consistent orientation. Around a vertex the conflicts are even in number (its fan is a disc, which is
+// orientable), so a cut edge always separates the fans at its ends. Returns the edges cut.
+int cut_orientation_conflicts(Mesh& mesh, const Topology& topo, MeshReport& r) {
+  const std::vector<int> flip = orientation_walk(mesh, topo);
+  std::vector<int> comp;
+  const int ncomp = face_components(topo, comp);
+  std::vector<char> cut(3 * mesh.faces.size(), 0), conflicted(ncomp, 0);
+  int cuts = 0;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int n = topo.neighbor[f][k];
+      if (n < f || !orientation_conflict(mesh, topo, flip, f, k)) continue;  // each edge once, from its lower face
+      cut[3 * f + k] = 1;
+      ++cuts;
+      r.non_orientable_components += !conflicted[comp[f]];
+      conflicted[comp[f]] = 1;
+      const int id = std::min(mesh.face_id[f], mesh.face_id[n]);
+      if (r.first_non_orientable_face < 0 || id < r.first_non_orientable_face) r.first_non_orientable_face = id;
+    }
+  if (cuts > 0) r.orientation_cut_vertices = give_fans_own_vertices(mesh, corner_fans(mesh, topo, &cut, false));
+  return cuts;
+}
+
+// Makes each component's orientation consistent by breadth-first propagation over manifold edges; a conflict
+// means the component is non-orientable (a Möbius strip). Closed components end up with positive volume.
+void orient(Mesh& mesh, const Topology& topo, const std::vector<int>& comp, int ncomp, bool repair, MeshReport& r) {
+  const int nf = mesh.num_faces();
+  std::vector<int> flip = orientation_walk(mesh, topo);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int n = topo.neighbor[f][k];
+      if (n < 0 || !r.components[comp[n]].orientable || !orientation_conflict(mesh, topo, flip, f, k)) continue;
+      r.components[comp[n]].orientable = false;
+      r.orientable = false;
+      const int id = mesh.face_id[n];
+      if (r.first_non_orientable_face < 0 || id < r.first_non_orientable_face) r.first_non_orientable_face = id;
+    }
   // Per orientable component: flip the minority, then make closed ones enclose positive volume.
   std::vector<int> flipped(ncomp, 0);
   std::vector<double> volume(ncomp, 0.0);
@@ -382,6 +428,12 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
     r.non_manifold_edges_left = left.edges;
     r.non_manifold_vertices_left = left.vertices;
     if (left.edges > 0 || left.vertices > 0) found = left;  // name an offender that is still there
+  }
+  // Non-orientable components are cut into orientable pieces (only on a manifold surface: one with
+  // non-manifold edges left is refused for those first).
+  if (r.non_manifold_edges_left == 0 && r.non_manifold_vertices_left == 0) {
+    r.orientation_cuts = cut_orientation_conflicts(m, topo, r);
+    if (r.orientation_cuts > 0) topo = build_topology(m.num_vertices(), m.faces);
   }
   r.first_non_manifold_edge = found.first_edge;
   r.first_non_manifold_edge_face = found.first_edge_face;

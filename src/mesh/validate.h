@@ -10,8 +10,9 @@ namespace flowfold {
 
 struct ValidateOptions {
   /// Apply the safe repairs: remove degenerate and duplicate faces and unused vertices, split vertices where
-  /// separate fans touch (bow ties and non-manifold edges; see MeshReport::split_vertices), make the
-  /// orientation of each orientable component consistent (closed components outward). False: report only.
+  /// separate fans touch (bow ties and non-manifold edges; see MeshReport::split_vertices), cut the edges
+  /// where a non-orientable component's orientation conflicts (MeshReport::orientation_cuts), make the
+  /// orientation of each component consistent (closed components outward). False: report only.
   bool repair = true;
   /// A face is degenerate when two corners are the same vertex or its area is below this × bbox diagonal².
   double degenerate_area = 1e-14;
@@ -43,8 +44,15 @@ struct MeshReport {
   std::array<int, 2> first_non_manifold_edge{-1, -1};  ///< its vertices (one left after repair, if any)
   int first_non_manifold_edge_face = -1;               ///< input id of one face on it
   int first_non_manifold_vertex = -1;
-  bool orientable = true;
-  int first_non_orientable_face = -1;  ///< input id of a face where the orientation cannot be made consistent
+  /// Components that were non-orientable (a Möbius strip, or such a piece left by the split), as found. Each
+  /// is cut into orientable pieces: where the breadth-first orientation walk meets its own other side, the
+  /// edge becomes a cut (its two faces no longer hinge there), so the walk's spanning tree keeps one
+  /// consistent orientation per piece. Every face keeps its corner positions.
+  int non_orientable_components = 0;
+  int orientation_cuts = 0;            ///< edges cut for that
+  int orientation_cut_vertices = 0;    ///< vertices added by those cuts (copies at the ends of cut edges)
+  bool orientable = true;              ///< after those cuts (false only when they could not be made)
+  int first_non_orientable_face = -1;  ///< input id of a face at the first orientation conflict found
   int flipped_faces = 0;            ///< faces whose orientation was reversed to make it consistent / outward
   int degenerate_faces = 0;         ///< removed (zero area or repeated vertex)
   int first_degenerate_face = -1;
@@ -56,14 +64,15 @@ struct MeshReport {
   BoundingBox bbox;                 ///< of the finite positions
   double area = 0;
 
-  /// True when the surface can be unfolded: faces left, manifold, orientable, finite.
+  /// True when the surface can be unfolded: faces left, manifold, orientable (after the cuts), finite.
   bool unfoldable() const;
   /// Why it cannot be unfolded (count and first offending element), empty when it can.
   std::string problem() const;
 };
 
 /// Analyses `mesh` and, with options.repair, applies the safe repairs in place (face_id, face_polygon,
-/// face_material and corner_uv follow the kept faces). Never throws on a bad surface: read the report.
+/// face_material and corner_uv follow the kept faces). The report describes the surface after the repairs
+/// either way (options.repair = false only leaves `mesh` untouched). Never throws on a bad surface.
 MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options = {});
 
 /// \throw TopologyError naming `path` and report.problem() when !report.unfoldable().

@@ -4,6 +4,8 @@
 #include "core/error.h"
 #include "approx/hausdorff.h"
 #include "mesh/generators.h"
+#include "mesh/generators_more.h"
+#include "mesh/validate.h"
 #include "unfold/hard_meshes.h"
 #include "net_asserts.h"
 #include "unfold/segment.h"
@@ -136,4 +138,21 @@ TEST_CASE("auto approximates only the piece Tabu failed on; the open piece keeps
   CHECK(r.hausdorff > 0.0);
   CHECK(r.hausdorff == doctest::Approx(relative_hausdorff(mesh.positions, mesh.faces, r.net.positions, mesh.faces)));
   CHECK(r.net.approximation.hausdorff == r.hausdorff);
+}
+
+TEST_CASE("a Möbius strip, cut into an orientable strip by the validation, unfolds into a valid net") {
+  Mesh mesh = make_mobius_strip(24);
+  const MeshReport report = validate_mesh(mesh, {});
+  REQUIRE(report.orientation_cuts >= 1);
+  REQUIRE(report.unfoldable());
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  const UnfoldOutcome r = unfold_mesh(mesh, topo, budgeted("auto", 20000));
+  REQUIRE(r.overlap_free);
+  CHECK_FALSE(r.approximated);
+  // Every piece is a tree over the faces' remaining hinges: no hinge across a cut edge (check_net checks each
+  // parent is a dual neighbour in `topo`, which has none across the cuts).
+  check_is_net_of_its_shape(mesh, topo, r.net);
+  int faces = 0;
+  for (const auto& piece : r.net.pieces) faces += static_cast<int>(piece.faces.size());
+  CHECK(faces == mesh.num_faces());
 }

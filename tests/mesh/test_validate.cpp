@@ -44,20 +44,6 @@ TEST_CASE("genus and components: sphere, torus, double torus, open cylinder, two
   }
 }
 
-TEST_CASE("a Möbius strip is non-orientable and refused") {
-  Mesh m = make_mobius_strip(24);
-  MeshReport r = validate_mesh(m, {});
-  CHECK_FALSE(r.orientable);
-  REQUIRE(r.components.size() == 1);
-  CHECK_FALSE(r.components[0].orientable);
-  CHECK(r.components[0].genus == -1);
-  CHECK(r.components[0].boundary_loops == 1);
-  CHECK(r.components[0].euler == 0);
-  CHECK_FALSE(r.unfoldable());
-  CHECK(r.problem().find("non-orientable") != std::string::npos);
-  CHECK_THROWS_AS(require_unfoldable(r, "strip"), TopologyError);
-}
-
 TEST_CASE("a non-manifold edge (three sheets on one edge) is split: one consistent pair stays hinged, the fin comes apart") {
   // fin.obj: faces 0 and 1 meet at edge 0-1 with opposite directions (one sheet, normals both +z); face 2
   // stands up from the same edge.
