@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace flowfold {
@@ -33,6 +34,18 @@ OverlapIndex::Box OverlapIndex::box_of(const Corners2& c) {
   return b;
 }
 
+OverlapIndex::StoredBox OverlapIndex::stored_box(const Box& b) {
+  auto down = [](double x) {
+    float f = static_cast<float>(x);
+    return f > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  };
+  auto up = [](double x) {
+    float f = static_cast<float>(x);
+    return f < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  };
+  return {down(b.x0), down(b.y0), up(b.x1), up(b.y1)};
+}
+
 OverlapIndex::CellRange OverlapIndex::cells_of(const Box& b) const {
   auto cell_coord = [&](double x) {
     const double c = std::floor(x * inv_cell_);
@@ -41,17 +54,45 @@ OverlapIndex::CellRange OverlapIndex::cells_of(const Box& b) const {
   return {cell_coord(b.x0), cell_coord(b.y0), cell_coord(b.x1), cell_coord(b.y1)};
 }
 
-std::vector<int>* OverlapIndex::find_cell(std::int64_t ix, std::int64_t iy) const {
+const std::vector<int>* OverlapIndex::find_hashed_cell(std::int64_t ix, std::int64_t iy) const {
   const std::uint64_t key = pack(ix, iy);
   const size_t m = keys_.size() - 1;
   for (size_t i = mix(key) & m;; i = (i + 1) & m) {
-    if (keys_[i] == key) return const_cast<std::vector<int>*>(&cells_[slots_[i]]);
+    if (keys_[i] == key) return &cells_[slots_[i]];
     if (keys_[i] == kEmpty) return nullptr;
   }
 }
 
+void OverlapIndex::make_dense_window(const std::vector<int>& faces) {
+  if (faces.empty()) return;
+  Box all = box_of(corners_[faces[0]]);
+  for (int f : faces) {
+    const Box b = box_of(corners_[f]);
+    all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1), std::max(all.y1, b.y1)};
+  }
+  const CellRange r = cells_of(all);
+  const std::int64_t mx = std::max<std::int64_t>(16, (r.ix1 - r.ix0) / 4), my = std::max<std::int64_t>(16, (r.iy1 - r.iy0) / 4);
+  const std::int64_t w = r.ix1 - r.ix0 + 1 + 2 * mx, h = r.iy1 - r.iy0 + 1 + 2 * my;
+  constexpr std::int64_t kMaxDenseCells = std::int64_t{1} << 22;  // 16 MB of slots at most
+  if (w <= 0 || h <= 0 || w > kMaxDenseCells / h) return;
+  dense_x0_ = r.ix0 - mx;
+  dense_y0_ = r.iy0 - my;
+  dense_w_ = w;
+  dense_h_ = h;
+  dense_.assign(static_cast<size_t>(w * h), -1);
+}
+
 std::vector<int>& OverlapIndex::cell(std::int64_t ix, std::int64_t iy) {
-  if (2 * (cells_.size() + 1) > keys_.size()) {  // grow: keep the table at most half full
+  const std::int64_t dx = ix - dense_x0_, dy = iy - dense_y0_;
+  if (dx >= 0 && dy >= 0 && dx < dense_w_ && dy < dense_h_) {
+    int& slot = dense_[static_cast<size_t>(dy * dense_w_ + dx)];
+    if (slot < 0) {
+      slot = static_cast<int>(cells_.size());
+      cells_.emplace_back();
+    }
+    return cells_[slot];
+  }
+  if (2 * (hashed_cells_ + 1) > keys_.size()) {  // grow: keep the table at most half full
     std::vector<std::uint64_t> old_keys(keys_.size() * 2, kEmpty);
     std::vector<int> old_slots(keys_.size() * 2, -1);
     old_keys.swap(keys_);
@@ -71,6 +112,7 @@ std::vector<int>& OverlapIndex::cell(std::int64_t ix, std::int64_t iy) {
   for (; keys_[i] != kEmpty; i = (i + 1) & m)
     if (keys_[i] == key) return cells_[slots_[i]];
   keys_[i] = key;
+  ++hashed_cells_;
   slots_[i] = static_cast<int>(cells_.size());
   cells_.emplace_back();
   return cells_.back();
@@ -89,6 +131,7 @@ OverlapIndex::OverlapIndex(const std::vector<int>& faces, const std::vector<Corn
   seen_.assign(n, 0);
   keys_.assign(1024, kEmpty);
   slots_.assign(1024, -1);
+  make_dense_window(faces);
   for (int f : faces) {
     indexed_[f] = 1;
     insert(f);
@@ -96,7 +139,7 @@ OverlapIndex::OverlapIndex(const std::vector<int>& faces, const std::vector<Corn
   // Count each pair once: f meets only the faces indexed before it.
   std::vector<char> done(n, 0);
   for (int f : faces) {
-    query(boxes_[f], f, [&](int g) {
+    query(box_of(corners_[f]), f, [&](int g) {
       if (!done[g] || piece_[g] != piece_[f]) return;
       if (triangles_overlap(corners_[f], corners_[g])) add_pair(f, g);
     });
@@ -105,20 +148,20 @@ OverlapIndex::OverlapIndex(const std::vector<int>& faces, const std::vector<Corn
 }
 
 void OverlapIndex::insert(int f) {
-  boxes_[f] = box_of(corners_[f]);
-  const CellRange r = cells_of(boxes_[f]);
+  boxes_[f] = stored_box(box_of(corners_[f]));
+  const CellRange r = cells_of(widen(boxes_[f]));
   for (std::int64_t iy = r.iy0; iy <= r.iy1; ++iy)
     for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) cell(ix, iy).push_back(f);
 }
 
 void OverlapIndex::remove(int f) {
-  const CellRange r = cells_of(boxes_[f]);
+  const CellRange r = cells_of(widen(boxes_[f]));
   for (std::int64_t iy = r.iy0; iy <= r.iy1; ++iy)
     for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) {
-      std::vector<int>* c = find_cell(ix, iy);
-      auto it = std::find(c->begin(), c->end(), f);
-      *it = c->back();
-      c->pop_back();
+      std::vector<int>& c = cell(ix, iy);  // exists: f was inserted there
+      auto it = std::find(c.begin(), c.end(), f);
+      *it = c.back();
+      c.pop_back();
     }
 }
 
@@ -174,7 +217,7 @@ void OverlapIndex::update(const std::vector<int>& faces, const std::vector<Corne
   }
   for (int f : faces) insert(f);
   for (int f : faces) {
-    query(boxes_[f], f, [&](int g) {
+    query(box_of(corners_[f]), f, [&](int g) {
       if (piece_[g] != piece_[f] || indexed_[g] == 2) return;
       if (triangles_overlap(corners_[f], corners_[g])) add_pair(f, g);
     });

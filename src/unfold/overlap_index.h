@@ -71,12 +71,30 @@ class OverlapIndex {
     double x0, y0, x1, y1;
   };
   static Box box_of(const Corners2& c);
+  // A face's box as kept for the broad phase: floats rounded outwards (half the memory, so the boxes stay in
+  // cache), so it contains the exact box and rejects only pairs whose exact boxes are apart too.
+  struct StoredBox {
+    float x0, y0, x1, y1;
+  };
+  static StoredBox stored_box(const Box& b);
+  static Box widen(const StoredBox& b) { return {b.x0, b.y0, b.x1, b.y1}; }
   struct CellRange {
     std::int64_t ix0, iy0, ix1, iy1;
   };
   CellRange cells_of(const Box& b) const;
-  std::vector<int>* find_cell(std::int64_t ix, std::int64_t iy) const;
+  // Cells inside the dense window (the first faces' extent with a margin) are found by one array read;
+  // the others, where faces wander off later, through the hash.
+  const std::vector<int>* find_cell(std::int64_t ix, std::int64_t iy) const {
+    const std::int64_t dx = ix - dense_x0_, dy = iy - dense_y0_;
+    if (dx >= 0 && dy >= 0 && dx < dense_w_ && dy < dense_h_) {
+      const int slot = dense_[static_cast<size_t>(dy * dense_w_ + dx)];
+      return slot < 0 ? nullptr : &cells_[slot];
+    }
+    return find_hashed_cell(ix, iy);
+  }
+  const std::vector<int>* find_hashed_cell(std::int64_t ix, std::int64_t iy) const;
   std::vector<int>& cell(std::int64_t ix, std::int64_t iy);
+  void make_dense_window(const std::vector<int>& faces);
   void insert(int f);
   void remove(int f);
   void add_pair(int f, int g);
@@ -90,7 +108,7 @@ class OverlapIndex {
   std::vector<int> piece_;
   std::vector<char> indexed_;
   std::vector<Corners2> corners_;
-  std::vector<Box> boxes_;
+  std::vector<StoredBox> boxes_;
   std::vector<std::vector<int>> partners_;
   std::vector<int> overlapping_;
   std::vector<int> overlapping_pos_;
@@ -99,6 +117,9 @@ class OverlapIndex {
   std::vector<std::uint64_t> keys_;
   std::vector<int> slots_;
   std::vector<std::vector<int>> cells_;
+  std::int64_t dense_x0_ = 0, dense_y0_ = 0, dense_w_ = 0, dense_h_ = 0;
+  std::vector<int> dense_;  // slot in cells_ per window cell, -1 for none yet
+  size_t hashed_cells_ = 0;
   mutable std::vector<unsigned> seen_;
   mutable unsigned seen_stamp_ = 0;
 };
@@ -123,7 +144,7 @@ void OverlapIndex::query(const Box& b, int self, Visit&& visit) const {
       for (int g : *c) {
         if (g == self || seen_[g] == seen_stamp_) continue;
         seen_[g] = seen_stamp_;
-        const Box& o = boxes_[g];
+        const StoredBox& o = boxes_[g];
         if (o.x0 >= b.x1 || b.x0 >= o.x1 || o.y0 >= b.y1 || b.y0 >= o.y1) continue;  // interiors apart
         visit(g);
       }

@@ -101,3 +101,31 @@ TEST_CASE("incremental overlap count equals brute force on two components and a 
   random_moves_match_brute_force(two, 800, 5);
   random_moves_match_brute_force(make_torus(2.0, 0.6, 12, 6), 800, 6);
 }
+
+TEST_CASE("faces far outside the first faces' extent and slivers below float precision are counted exactly") {
+  // The index keeps a dense window over where the faces first were and hashes the cells beyond it, and it
+  // stores boxes as floats rounded outwards: neither may lose a pair.
+  auto tri = [](double x, double y, double s) { return Corners2{Vec2(x, y), Vec2(x + s, y), Vec2(x, y + s)}; };
+  std::vector<Corners2> corners;
+  for (int i = 0; i < 8; ++i) corners.push_back(tri(0.1 * i, 0.0, 0.1));  // a row of touching triangles
+  const std::vector<int> piece(corners.size(), 0);
+  std::vector<int> all(corners.size());
+  for (size_t f = 0; f < all.size(); ++f) all[f] = static_cast<int>(f);
+  OverlapIndex index(all, corners, piece, 0.1);
+  CHECK(index.total() == count_overlaps_brute_force(corners, piece));
+  Rng rng(11);
+  int slivers = 0;
+  for (int round = 0; round < 200; ++round) {
+    const int f = static_cast<int>(rng.below(corners.size()));
+    const int g = static_cast<int>(rng.below(corners.size()));
+    // Far away (beyond the window, sometimes far beyond), or onto another face shifted by less than a
+    // float's resolution there (a sliver overlap of ~1e-12), or exactly onto it.
+    const double far = round % 3 == 0 ? 1.0e4 * (1 + round) : 0.0;
+    const double eps = round % 3 == 1 ? 1.0e-12 : 0.0;
+    corners[f] = tri(corners[g][0].x() + far + eps, corners[g][0].y() - 0.1 + eps, 0.1);
+    index.update({f}, {corners[f]});
+    REQUIRE(index.total() == count_overlaps_brute_force(corners, piece));
+    if (eps > 0.0 && f != g) slivers += index.count(f) > 0;
+  }
+  CHECK(slivers > 20);  // the sliver overlaps were really made (and found)
+}
