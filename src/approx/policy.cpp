@@ -41,6 +41,10 @@ bool try_flow(const Mesh& mesh, const Topology& topo, FlowKind kind, const Unfol
   a.seed = options.tabu.seed;
   a.time_limit = budget;
   a.step_max_iterations = options.step_max_iterations;
+  if (options.step_iterations_per_face > 0) {
+    const long cap = options.step_iterations_per_face * mesh.num_faces();
+    a.step_max_iterations = a.step_max_iterations > 0 ? std::min(a.step_max_iterations, cap) : cap;
+  }
   a.progress = options.progress;
   const std::string name = flow_name(kind);
   ApproximateResult r;

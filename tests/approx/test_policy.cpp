@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "approx/policy.h"
 #include "core/error.h"
 #include "approx/hausdorff.h"
@@ -155,4 +158,46 @@ TEST_CASE("a Möbius strip, cut into an orientable strip by the validation, unfo
   int faces = 0;
   for (const auto& piece : r.net.pieces) faces += static_cast<int>(piece.faces.size());
   CHECK(faces == mesh.num_faces());
+}
+
+namespace {
+// A closed fan of six faces around one vertex whose angles there add up to about 570° (the ring zigzags up and
+// down): every unfold tree of it is a path that lays the fan out flat around the vertex, so it always
+// overlaps itself. No net of it exists; only segmentation helps.
+Mesh make_saddle_fan() {
+  Mesh mesh;
+  mesh.positions.emplace_back(0, 0, 0);
+  for (int i = 0; i < 6; ++i) {
+    const double a = 2 * std::numbers::pi * i / 6;
+    mesh.positions.emplace_back(std::cos(a), std::sin(a), i % 2 ? 0.8 : -0.8);
+  }
+  for (int i = 0; i < 6; ++i) mesh.add_face(0, 1 + i, 1 + (i + 1) % 6);
+  return mesh;
+}
+}  // namespace
+
+TEST_CASE("auto on a piece whose overlaps are forced: the flows' Tabu steps stop by the size cap, not after seconds") {
+  const Mesh mesh = make_saddle_fan();
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  UnfoldPolicyOptions options = budgeted("auto", 2000);
+  options.approx_time_limit = 30;  // timed, as the CLI runs: Tabu's stall rule would wait stall_seconds per step
+  options.step_max_iterations = 0;
+  const UnfoldOutcome r = unfold_mesh(mesh, topo, options);
+  REQUIRE(r.overlap_free);
+  CHECK(r.net.method == "segmentation");
+  CHECK(r.net.pieces.size() >= 2);
+  check_is_net_of_its_shape(mesh, topo, r.net);
+  // Each flow step's Tabu ran at most step_iterations_per_face × 6 iterations: the whole run is quick (it was
+  // 2 s of wall clock per Tabu run, at least 8 s, before the cap).
+  CHECK(r.seconds < 3.0);
+  bool flow_tried = false;
+  for (const std::string& note : r.notes) flow_tried = flow_tried || note.rfind("aef", 0) == 0;
+  CHECK(flow_tried);
+  // Same pieces as segmenting Tabu's net right away (--exact): the flows could not help, and cost nothing.
+  const UnfoldOutcome exact = [&] {
+    UnfoldPolicyOptions e = budgeted("auto", 2000);
+    e.exact = true;
+    return unfold_mesh(mesh, topo, e);
+  }();
+  CHECK(exact.net.pieces.size() == r.net.pieces.size());
 }
