@@ -66,6 +66,12 @@ class Solver {
     all_faces_.resize(mesh.num_faces());
     for (int f = 0; f < mesh.num_faces(); ++f) all_faces_[f] = f;
     if (!(cell_ > 0.0) || !std::isfinite(cell_)) cell_ = 1.0;
+    if (opt_.fan_moves) {
+      vertex_faces_.resize(mesh.num_vertices());
+      for (int f = 0; f < mesh.num_faces(); ++f)
+        for (int k = 0; k < 3; ++k) vertex_faces_[mesh.faces[f][k]].push_back(f);
+    }
+    on_path_.assign(mesh.num_faces(), 0);
     clear_after_ = opt_.clear_after > 0 ? opt_.clear_after : 10 * static_cast<long>(tabu_length(topo));
   }
 
@@ -228,10 +234,27 @@ class Solver {
     int climbed = 0;
     auto in_side = [&](int g) { return tree_->in_side(g); };
     path_.clear();
+    path_stamp_ += 2;
     for (int v = f; tree_->parent(v) >= 0; v = tree_->parent(v)) {
       if (opt_.climb_limit > 0 && climbed >= opt_.climb_limit) break;
       ++climbed;
       path_.push_back(v);
+      on_path_[v] = path_stamp_;
+    }
+    if (opt_.fan_moves && opt_.root_at_partner) {
+      // The faces around the corners f shares with its partner r: most overlaps are local to such a vertex
+      // (docs/benchmarks.md), and re-hinging there can undo them without being on the path from f to r.
+      for (int a = 0; a < 3; ++a) {
+        const int vert = mesh_.faces[f][a];
+        bool shared = false;
+        for (int b = 0; b < 3; ++b) shared |= mesh_.faces[r][b] == vert;
+        if (!shared) continue;
+        for (int x : vertex_faces_[vert])
+          if (on_path_[x] != path_stamp_ && on_path_[x] != path_stamp_ + 1 && tree_->parent(x) >= 0) {
+            on_path_[x] = path_stamp_ + 1;
+            path_.push_back(x);
+          }
+      }
     }
     if (opt_.cheap_first) {
       // (side size, position on the path): deterministic, ties keep the paper's bottom-up order.
@@ -263,13 +286,17 @@ class Solver {
       }
       if (nc == 0) continue;
       const int old_cross = index_->cross_count(side.faces, in_side);
-      // delta >= -old_cross: with old_cross + best_delta <= 0 no move at v is better than the best one.
-      if (opt_.skip_hopeless && best_delta != INT_MAX && static_cast<long>(old_cross) + best_delta <= 0) continue;
+      // Fan faces (off the path) only offer improving moves; the least bad move stays one of the path's.
+      const bool off_path = on_path_[v] == path_stamp_ + 1;
+      const int skip_bound = off_path ? std::min(best_delta, 0) : best_delta;
+      // delta >= -old_cross: with old_cross + skip_bound <= 0 no move at v is better than the best one.
+      if (opt_.skip_hopeless && skip_bound != INT_MAX && static_cast<long>(old_cross) + skip_bound <= 0) continue;
       for (int ci = 0; ci < nc; ++ci) {
         const int k = cand[ci];
+        const int bound = off_path ? std::min(best_delta, 0) : best_delta;
         // Place and count face by face, outward from the new hinge: stop as soon as the move cannot beat the
         // best one, before placing the rest of the side.
-        const long stop_above = best_delta == INT_MAX ? LONG_MAX : static_cast<long>(old_cross) + best_delta - 1;
+        const long stop_above = bound == INT_MAX ? LONG_MAX : static_cast<long>(old_cross) + bound - 1;
         long count = 0;
         tree_->place_split_until(k, placed_, [&](int g, const Corners2& c) {
           ++faces_placed_;
@@ -326,6 +353,9 @@ class Solver {
   std::unique_ptr<OverlapIndex> index_;
   std::vector<Corners2> placed_;
   std::vector<int> path_;
+  std::vector<std::vector<int>> vertex_faces_;  // faces per vertex (fan_moves)
+  std::vector<unsigned> on_path_;               // path_stamp_: on the climb; path_stamp_ + 1: a fan face added
+  unsigned path_stamp_ = 0;
   std::vector<std::pair<long, int>> keyed_;
   Clock::time_point start_;
   int best_total_ = INT_MAX;
@@ -361,6 +391,7 @@ TabuOptions fast_tabu_options() {
   o.cheap_first = true;
   o.skip_hopeless = true;
   o.root_at_partner = true;
+  o.fan_moves = true;
   // Solved runs of the bench models went at most 2.2·n iterations without a gain (docs/benchmarks.md).
   o.stall_factor = 50;
   o.stall_seconds = 2.0;

@@ -44,6 +44,10 @@ struct TabuOptions {
   /// every node of the climb from f separates f from g, so every move tried can undo that overlap, and the
   /// climb is as long as the tree path between the two faces (usually far shorter than to a random root).
   bool root_at_partner = false;
+  /// With root_at_partner: also try the faces around the 3D vertices f shares with its partner (off the
+  /// climb's path), for improving moves only; the least bad move, when none improves, stays one of the path's
+  /// (milder escapes made the search stagnate at 20 000 faces, docs/benchmarks.md).
+  bool fan_moves = false;
   /// With root_at_partner: the share of iterations (percent) that reroot at a partner; the others reroot
   /// at a random face of the piece, as the paper does.
   int partner_percent = 100;
