@@ -1,6 +1,7 @@
 // PLY, ASCII and binary (little and big endian): vertex x/y/z (+ u/v, s/t or texture_u/texture_v), face
 // vertex_indices / vertex_index lists (n-gons triangulated) and optional texcoord lists; other elements and
 // properties are skipped. "comment TextureFile NAME" gives a texture (resolved inside the model's folder).
+#include <algorithm>
 #include <bit>
 #include <cctype>
 #include <cmath>
@@ -91,6 +92,10 @@ class Body {
   }
   size_t remaining() const { return bytes_.size() - pos_; }
   bool ascii() const { return enc_ == Encoding::kAscii; }
+  /// What the next values belong to, for the error message: element `e`'s item `i`, property `p`.
+  void at(const std::string& e, int64_t i, const std::string& p, bool list_count) {
+    element_ = &e, index_ = i, property_ = &p, list_count_ = list_count;
+  }
 
  private:
   double ascii_value(Type t) {
@@ -100,8 +105,16 @@ class Body {
     if (start == pos_) throw InputError(path_, "truncated PLY: data ends early");
     std::string_view tok = bytes_.substr(start, pos_ - start);
     auto v = parse_double(tok);
-    if (!v || (is_integer(t) && *v != std::floor(*v)))
-      throw InputError(path_, "bad PLY value \"" + printable(tok) + "\"");
+    if (!v || (is_integer(t) && *v != std::floor(*v))) {
+      // Line numbers are only counted here, on the way out.
+      const int64_t line = 1 + std::count(bytes_.begin(), bytes_.begin() + static_cast<std::ptrdiff_t>(start), '\n');
+      std::string where;
+      if (element_ != nullptr)
+        where = " for " + *element_ + " " + std::to_string(index_) + ", property " + *property_ +
+                (list_count_ ? " (the list's item count)" : "");
+      throw InputError(path_, "line " + std::to_string(line) + ": bad PLY value \"" + printable(tok) + "\"" + where +
+                                  (is_integer(t) ? ", expected an integer" : ", expected a number"));
+    }
     return *v;
   }
 
@@ -109,6 +122,10 @@ class Body {
   size_t pos_;
   Encoding enc_;
   const std::string& path_;
+  const std::string* element_ = nullptr;
+  int64_t index_ = 0;
+  const std::string* property_ = nullptr;
+  bool list_count_ = false;
 };
 
 }  // namespace
@@ -229,8 +246,10 @@ ReadResult read_ply(std::string_view bytes, const ReadContext& context) {
       texcoords.clear();
       for (int k = 0; k < static_cast<int>(e.properties.size()); ++k) {
         const Property& prop = e.properties[k];
+        if (body.ascii()) body.at(e.name, i, prop.name, prop.list);
         if (prop.list) {
           double n = body.value(prop.count_type);
+          if (body.ascii()) body.at(e.name, i, prop.name, false);
           if (n < 0 || n * (body.ascii() ? 2 : type_size(prop.type)) > static_cast<double>(body.remaining()))
             throw InputError(path, "PLY " + e.name + " " + std::to_string(i) + ": list claims " +
                                        std::to_string(static_cast<int64_t>(n)) + " items, more than the file holds");

@@ -35,6 +35,22 @@ TEST_CASE("every file in tests/data/bad is refused with an InputError naming it"
   CHECK(n >= 30);
 }
 
+TEST_CASE("a bad ASCII PLY value is named by its line, element, item and property") {
+  const fs::path p = fs::temp_directory_path() / ("flowfold_ply_bad_value_" + std::to_string(getpid()) + ".ply");
+  {
+    std::ofstream out(p);
+    out << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+           "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 x\n3 0 1 2\n";
+  }
+  try {
+    load_mesh(p.string());
+    FAIL("loaded");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == "line 12: bad PLY value \"x\" for vertex 2, property z, expected a number");
+  }
+  fs::remove(p);
+}
+
 TEST_CASE("missing file and directory") {
   CHECK_THROWS_AS(load_mesh(data_path("no/such/file.obj")), InputError);
   CHECK_THROWS_AS(load_mesh(data_path("cube")), InputError);

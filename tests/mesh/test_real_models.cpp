@@ -185,7 +185,11 @@ TEST_CASE("every model of assimp-testmodels and openscad-testing-data (when FLOW
                            Refusal{"glTF2/RecursiveNodes/RecursiveNodes.gltf", "cycle"},
                            Refusal{"glTF2/IndexOutOfRange/IndexOutOfRange.gltf", "out of range"},
                            Refusal{"invalid/OutOfMemory.off", "larger than the file"},
-                           Refusal{"glTF/TwoBoxes/TwoBoxes.gltf", "glTF version 1"}}) {
+                           Refusal{"glTF/TwoBoxes/TwoBoxes.gltf", "glTF version 1"},
+                           // A list property declared in the vertex element but never written: the
+                           // message says where and what (it was a bare "bad PLY value").
+                           Refusal{"PLY/issue623.ply", "line 14: bad PLY value \"7.941797\" for vertex 0, property "
+                                                       "vertex_indices (the list's item count), expected an integer"}}) {
     const std::string p = find(files, r.suffix);
     if (p.empty()) continue;
     CAPTURE(p);
