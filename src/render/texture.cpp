@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <Eigen/SVD>
 
@@ -103,6 +104,25 @@ cairo_extend_t extend_of(TextureWrap w) {
     case TextureWrap::repeat: break;
   }
   return CAIRO_EXTEND_REPEAT;
+}
+
+/// Whether Cairo's PDF backend would paint a PAD pattern of the w × h image as the bare image: the clip's
+/// box, mapped to texels by A·x + b, within the image give or take a texel (the test of Cairo's
+/// _cairo_pdf_surface_add_padded_image_surface, on a box at least as large as ours). Cairo 1.16 then lists the
+/// image once more in the page's /XObject dictionary for every such face: duplicate keys, which
+/// `qpdf --check` reports (seen on the glTF sample TextureTransformTest, whose sampler clamps). Such a face is
+/// drawn with REPEAT instead: the same texels inside the image; in the hair of bleed beyond it, the wrapped
+/// edge instead of the clamped one (Cairo's bare image would leave it blank).
+bool pad_painted_bare(cairo_t* cr, const Eigen::Matrix2d& A, const Vec2& b, double w, double h) {
+  if (cairo_surface_get_type(cairo_get_target(cr)) != CAIRO_SURFACE_TYPE_PDF) return false;
+  double x1, y1, x2, y2;
+  cairo_clip_extents(cr, &x1, &y1, &x2, &y2);
+  Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Vec2& q : {Vec2(x1, y1), Vec2(x2, y1), Vec2(x1, y2), Vec2(x2, y2)}) {
+    const Vec2 t = A * q + b;
+    lo = lo.cwiseMin(t), hi = hi.cwiseMax(t);
+  }
+  return std::ceil(lo.x()) >= 0 && std::ceil(lo.y()) >= 0 && std::floor(hi.x()) <= w && std::floor(hi.y()) <= h;
 }
 
 /// Texel index along an axis of `n` texels for texel coordinate `x`, continued past the image as `e` says.
@@ -274,7 +294,9 @@ void TexturePainter::set_source(cairo_t* cr, int f, const std::array<Vec2, 3>& p
   cairo_matrix_init(&mat, A(0, 0), A(1, 0), A(0, 1), A(1, 1), b.x(), b.y());
   cairo_pattern_t* pat = cairo_pattern_create_for_surface(s);
   cairo_pattern_set_matrix(pat, &mat);
-  cairo_pattern_set_extend(pat, face_extend_[f]);
+  cairo_pattern_set_extend(pat, face_extend_[f] == CAIRO_EXTEND_PAD && pad_painted_bare(cr, A, b, w, h)
+                                    ? CAIRO_EXTEND_REPEAT
+                                    : face_extend_[f]);
   cairo_pattern_set_filter(pat, mesh_.materials[m].nearest ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
   cairo_set_source(cr, pat);
   cairo_pattern_destroy(pat);

@@ -68,6 +68,24 @@ TEST_CASE("texture CLI: assimp's JPEG-textured spider prints to a PDF that embed
   for (const std::string& d : images) CHECK(d.find("/DCTDecode") != std::string::npos);
 }
 
+TEST_CASE("texture CLI: the clamped glTF sample TextureTransformTest prints to a PDF qpdf --check passes") {
+  const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
+  const std::filesystem::path model = std::string(env ? env : "") +
+      "/assimp-testmodels/root/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf";
+  if (!env || !std::filesystem::exists(model)) {
+    MESSAGE("FLOWFOLD_TEST_MODELS (glTF sample TextureTransformTest) missing: skipped");
+    return;
+  }
+  const std::filesystem::path dir = scratch_dir("texture-cli-transform");
+  const CommandResult r = run_flowfold(quoted(model) + " -o " + quoted(dir / "t.pdf") + " --quiet");
+  REQUIRE(r.code == 0);
+  // Its sampler clamps; the PDF had duplicate /XObject keys (qpdf: "operation succeeded with warnings", exit 3).
+  const CommandResult q = run_command("qpdf --check " + quoted(dir / "t.pdf"));
+  CAPTURE(q.out);
+  if (q.code != 127) CHECK(q.code == 0);
+  if (q.code != 127) CHECK(q.out.find("duplicated key") == std::string::npos);
+}
+
 TEST_CASE("texture CLI: a truncated JPEG texture is one warning line naming the file, and the sheet is made") {
   const std::filesystem::path dir = scratch_dir("texture-cli-broken");
   {

@@ -3,13 +3,18 @@
 #include <doctest/doctest.h>
 
 #include <cairo.h>
+#include <cairo-pdf.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <jpeglib.h>
 #include <Eigen/SVD>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <set>
 
 #include "layout/layout.h"
@@ -286,6 +291,46 @@ TEST_CASE("textures: UVs outside [0, 1] repeat, mirror or clamp as the material'
     CHECK(matched == compared);
   }
   cairo_surface_destroy(tex);
+}
+
+TEST_CASE("textures: clamped faces inside the image list each image once per page's /XObject dictionary") {
+  // Cairo 1.16 paints a PAD pattern sampled only inside its image as the bare image and adds the image to the
+  // page's resources once per face: /XObject << /x6 6 0 R /x6 6 0 R >>, which qpdf --check reports.
+  const Mesh box = load_mesh(FLOWFOLD_SOURCE_DIR "/examples/box_textured.gltf");
+  Mesh mesh = make_cube(1.0);
+  // UVs inside the image, and UVs on its border (the bleed grown around each face then leaves it by a hair).
+  mesh.corner_uv.assign(mesh.num_faces(), {Eigen::Vector2f(0.1f, 0.1f), Eigen::Vector2f(0.9f, 0.1f), Eigen::Vector2f(0.1f, 0.9f)});
+  for (int f = 0; f < mesh.num_faces(); f += 2) mesh.corner_uv[f] = {Eigen::Vector2f(0, 0), Eigen::Vector2f(1, 0), Eigen::Vector2f(0, 1)};
+  mesh.face_material.assign(mesh.num_faces(), 0);
+  Material m = box.materials[0];
+  m.wrap_u = m.wrap_v = TextureWrap::clamp_to_edge;
+  mesh.materials = {m};
+  const TexturePainter painter(mesh);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("flowfold-clamp-" + std::to_string(::getpid()) + ".pdf")).string();
+  cairo_surface_t* pdf = cairo_pdf_surface_create(path.c_str(), 300, 300);
+  cairo_t* cr = cairo_create(pdf);
+  for (int f = 0; f < 4; ++f)
+    painter.paint_face(cr, f, {Vec2(10 + 60 * f, 10), Vec2(60 + 60 * f, 10), Vec2(10 + 60 * f, 60)}, 0.2);
+  cairo_destroy(cr);
+  cairo_surface_finish(pdf);
+  cairo_surface_destroy(pdf);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(path);
+  int dicts = 0;
+  for (size_t at = bytes.find("/XObject <<"); at != std::string::npos; at = bytes.find("/XObject <<", at + 1)) {
+    const size_t end = bytes.find(">>", at);
+    REQUIRE(end != std::string::npos);
+    std::istringstream d(bytes.substr(at + 11, end - at - 11));
+    std::set<std::string> names;
+    int entries = 0;
+    for (std::string name, num, gen, r; d >> name >> num >> gen >> r;) names.insert(name), ++entries;
+    CAPTURE(bytes.substr(at, end - at + 2));
+    CHECK(entries == static_cast<int>(names.size()));
+    ++dicts;
+  }
+  CHECK(dicts >= 1);
 }
 
 TEST_CASE("textures: KHR_texture_transform maps the UVs (glTF sample TextureTransformTest, when fetched)") {
