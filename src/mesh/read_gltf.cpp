@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "mesh/readers.h"
 #include "mesh/safe_path.h"
+#include "mesh/text_scan.h"
 
 namespace flowfold::io {
 
@@ -119,11 +120,18 @@ void check_json(std::string_view text, const ReadContext& context) {
   }
   for (const char* key : {"buffers", "images"}) {
     if (!j.contains(key) || !j[key].is_array()) continue;
+    int index = 0;
     for (const Json& b : j[key]) {
+      ++index;
       if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
       const std::string uri = b["uri"].get<std::string>();
       if (is_data_uri(uri)) continue;
-      resolve_reference(context.path, context.folder, uri, true);  // throws when it escapes
+      const std::string file = resolve_reference(context.path, context.folder, uri, true);  // throws when it escapes
+      // A missing image is a warning later (the face gets its base colour); a missing buffer is the geometry.
+      std::error_code ec;
+      if (std::string(key) == "buffers" && !std::filesystem::exists(file, ec))
+        throw InputError(context.path, "buffer " + std::to_string(index - 1) + " refers to \"" + printable(uri) +
+                                           "\", which is not in the model's folder");
     }
   }
 }

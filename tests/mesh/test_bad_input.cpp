@@ -51,6 +51,15 @@ TEST_CASE("a bad ASCII PLY value is named by its line, element, item and propert
   fs::remove(p);
 }
 
+TEST_CASE("a glTF whose buffer file is missing names the buffer and its file") {
+  try {
+    load_mesh(data_path("bad/gltf_buffer_missing.gltf"));
+    FAIL("loaded");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == "buffer 0 refers to \"missing.bin\", which is not in the model's folder");
+  }
+}
+
 TEST_CASE("missing file and directory") {
   CHECK_THROWS_AS(load_mesh(data_path("no/such/file.obj")), InputError);
   CHECK_THROWS_AS(load_mesh(data_path("cube")), InputError);

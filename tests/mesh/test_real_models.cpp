@@ -186,6 +186,9 @@ TEST_CASE("every model of assimp-testmodels and openscad-testing-data (when FLOW
                            Refusal{"glTF2/IndexOutOfRange/IndexOutOfRange.gltf", "out of range"},
                            Refusal{"invalid/OutOfMemory.off", "larger than the file"},
                            Refusal{"glTF/TwoBoxes/TwoBoxes.gltf", "glTF version 1"},
+                           // Was tinygltf's "invalid glTF: File not found : BoxTextured0.bin".
+                           Refusal{"glTF2/MissingBin/BoxTextured.gltf",
+                                   "buffer 0 refers to \"BoxTextured0.bin\", which is not in the model's folder"},
                            // A list property declared in the vertex element but never written: the
                            // message says where and what (it was a bare "bad PLY value").
                            Refusal{"PLY/issue623.ply", "line 14: bad PLY value \"7.941797\" for vertex 0, property "
