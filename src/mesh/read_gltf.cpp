@@ -118,6 +118,14 @@ void check_json(std::string_view text, const ReadContext& context) {
         throw InputError(context.path, "uses the compression extension " + e.get<std::string>() +
                                            ", which flowfold cannot read; export the model uncompressed");
   }
+  // tinygltf skips a mesh whose primitives are not an array, which left only "without any triangles".
+  if (j.contains("meshes") && j["meshes"].is_array())
+    for (size_t m = 0; m < j["meshes"].size(); ++m) {
+      const Json& mesh = j["meshes"][m];
+      if (mesh.is_object() && mesh.contains("primitives") && !mesh["primitives"].is_array())
+        throw InputError(context.path, "invalid glTF: mesh " + std::to_string(m) + ": \"primitives\" must be an array (found: " +
+                                           mesh["primitives"].type_name() + ")");
+    }
   for (const char* key : {"buffers", "images"}) {
     if (!j.contains(key) || !j[key].is_array()) continue;
     int index = 0;

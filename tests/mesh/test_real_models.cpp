@@ -186,6 +186,8 @@ TEST_CASE("every model of assimp-testmodels and openscad-testing-data (when FLOW
                            Refusal{"glTF2/IndexOutOfRange/IndexOutOfRange.gltf", "out of range"},
                            Refusal{"invalid/OutOfMemory.off", "larger than the file"},
                            Refusal{"glTF/TwoBoxes/TwoBoxes.gltf", "glTF version 1"},
+                           // Was "glTF without any triangles in its scene".
+                           Refusal{"glTF2/wrongTypes/badArray.gltf", "mesh 0: \"primitives\" must be an array (found: object)"},
                            // Was tinygltf's "invalid glTF: File not found : BoxTextured0.bin".
                            Refusal{"glTF2/MissingBin/BoxTextured.gltf",
                                    "buffer 0 refers to \"BoxTextured0.bin\", which is not in the model's folder"},
