@@ -84,7 +84,8 @@ std::string_view glb_json(std::string_view bytes, const std::string& path) {
   uint32_t version, length, chunk_length, chunk_type;
   std::memcpy(&version, bytes.data() + 4, 4);
   if (version != 2)
-    throw InputError(path, "GLB version " + std::to_string(version) + " is not supported, only glTF 2.0");
+    throw InputError(path, "GLB version " + std::to_string(version) +
+                               " is not supported, only glTF 2.0 (convert it, e.g. with Blender or gltf-pipeline)");
   std::memcpy(&length, bytes.data() + 8, 4);
   std::memcpy(&chunk_length, bytes.data() + 12, 4);
   std::memcpy(&chunk_type, bytes.data() + 16, 4);

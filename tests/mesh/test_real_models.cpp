@@ -186,6 +186,9 @@ TEST_CASE("every model of assimp-testmodels and openscad-testing-data (when FLOW
                            Refusal{"glTF2/IndexOutOfRange/IndexOutOfRange.gltf", "out of range"},
                            Refusal{"invalid/OutOfMemory.off", "larger than the file"},
                            Refusal{"glTF/TwoBoxes/TwoBoxes.gltf", "glTF version 1"},
+                           // The hint the JSON glTF 1.0 files get, also for the binary one.
+                           Refusal{"glTF/BoxTextured-glTF-Binary/BoxTextured.glb",
+                                   "GLB version 1 is not supported, only glTF 2.0 (convert it, e.g. with Blender or gltf-pipeline)"},
                            // Was "glTF without any triangles in its scene".
                            Refusal{"glTF2/wrongTypes/badArray.gltf", "mesh 0: \"primitives\" must be an array (found: object)"},
                            // Was tinygltf's "invalid glTF: File not found : BoxTextured0.bin".
