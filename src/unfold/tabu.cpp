@@ -234,6 +234,10 @@ class Solver {
     int climbed = 0;
     auto in_side = [&](int g) { return tree_->in_side(g); };
     path_.clear();
+    if (path_stamp_ >= UINT_MAX - 2) {  // after 2^31 iterations: start the marks afresh
+      std::fill(on_path_.begin(), on_path_.end(), 0u);
+      path_stamp_ = 0;
+    }
     path_stamp_ += 2;
     for (int v = f; tree_->parent(v) >= 0; v = tree_->parent(v)) {
       if (opt_.climb_limit > 0 && climbed >= opt_.climb_limit) break;
