@@ -15,16 +15,33 @@ namespace flowfold {
 
 namespace {
 
-/// The triangle grown outward by `d`: scaled about its incentre, which moves every side out by exactly d.
-std::array<Vec2, 3> grown(const std::array<Vec2, 3>& t, double d) {
-  const double la = (t[1] - t[2]).norm(), lb = (t[2] - t[0]).norm(), lc = (t[0] - t[1]).norm();
-  const double per = la + lb + lc;
-  const double area2 = std::abs((t[1] - t[0]).x() * (t[2] - t[0]).y() - (t[1] - t[0]).y() * (t[2] - t[0]).x());
-  if (per <= 0 || area2 <= 0 || d <= 0) return t;
-  const Vec2 c = (t[0] * la + t[1] * lb + t[2] * lc) / per;
-  const double r = area2 / per;
-  const double k = (r + d) / r;
-  return {c + (t[0] - c) * k, c + (t[1] - c) * k, c + (t[2] - c) * k};
+/// How far a grown triangle's corner may move, in multiples of the bleed (SVG's default miter limit).
+constexpr double kBleedMiterLimit = 4;
+
+/// The triangle grown outward by `d`: every side moved out by exactly d, corners mitred, but a corner whose
+/// mitre would reach farther than kBleedMiterLimit × d (sharper than about 29°) bevelled at d instead. An
+/// unlimited mitre goes out d / sin(half the corner's angle): kilometres for the needles of assimp's
+/// regr01.obj, whose fill then crossed every page.
+std::vector<Vec2> grown(const std::array<Vec2, 3>& t, double d) {
+  const double area2 = (t[1] - t[0]).x() * (t[2] - t[0]).y() - (t[1] - t[0]).y() * (t[2] - t[0]).x();
+  if (!(std::abs(area2) > 0) || d <= 0) return {t[0], t[1], t[2]};
+  // Outward unit normal of side k, from t[k] to t[k + 1]: the interior is on its left when area2 > 0.
+  auto normal = [&](int k) {
+    const Vec2 e = (t[(k + 1) % 3] - t[k]).normalized();
+    return area2 > 0 ? Vec2(e.y(), -e.x()) : Vec2(-e.y(), e.x());
+  };
+  std::vector<Vec2> out;
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 n1 = normal((k + 2) % 3), n2 = normal(k);  // the sides into and out of corner k
+    const double c = 1 + n1.dot(n2);                     // 2 cos² of half the angle between the normals
+    if (c * kBleedMiterLimit * kBleedMiterLimit >= 2) {  // mitre length d·√(2 / c) within the limit
+      out.push_back(t[k] + d * (n1 + n2) / c);
+    } else {
+      out.push_back(t[k] + d * n1);
+      out.push_back(t[k] + d * n2);
+    }
+  }
+  return out;
 }
 
 /// Largest page extent (mm) of one image tile: beyond, the face's UVs are all but degenerate.
@@ -304,12 +321,11 @@ void TexturePainter::set_source(cairo_t* cr, int f, const std::array<Vec2, 3>& p
 
 void TexturePainter::paint_face(cairo_t* cr, int f, const std::array<Vec2, 3>& corners, double bleed) const {
   if (!paints(f)) return;
-  const std::array<Vec2, 3> g = grown(corners, bleed);
+  const std::vector<Vec2> g = grown(corners, bleed);
   cairo_save(cr);
   cairo_new_path(cr);
   cairo_move_to(cr, g[0].x(), g[0].y());
-  cairo_line_to(cr, g[1].x(), g[1].y());
-  cairo_line_to(cr, g[2].x(), g[2].y());
+  for (size_t i = 1; i < g.size(); ++i) cairo_line_to(cr, g[i].x(), g[i].y());
   cairo_close_path(cr);
   cairo_clip(cr);
   set_source(cr, f, corners);

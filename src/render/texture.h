@@ -33,7 +33,7 @@ class TexturePainter {
   bool any() const;
 
   /// Fills mesh face `f` drawn at `corners` (page mm, same corner order as mesh.faces[f], cairo's user space
-  /// in mm), grown outward by `bleed` mm.
+  /// in mm), grown outward by `bleed` mm (corners sharper than about 29° bevelled at that distance).
   void paint_face(cairo_t* cr, int f, const std::array<Vec2, 3>& corners, double bleed = 0.15) const;
 
   /// Fills `polygon` (a glue tab) with face `f`'s texture continued across the plane: `corners` place `f`

@@ -198,3 +198,32 @@ TEST_CASE("a non-manifold edge is split, not refused: three sheets on one edge p
   CHECK(j["overlaps"] == 0);
   fs::remove_all(dir);
 }
+
+TEST_CASE("assimp's regr01.obj (needle faces) draws nothing far off its A4 pages (when FLOWFOLD_TEST_MODELS is set)") {
+  const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
+  const fs::path model = std::string(env ? env : "") + "/assimp-testmodels/root/usr/share/assimp/models/OBJ/regr01.obj";
+  if (!env || !fs::exists(model)) {
+    MESSAGE("FLOWFOLD_TEST_MODELS (assimp's regr01.obj) missing: skipped");
+    return;
+  }
+  const fs::path dir = scratch_dir("regr01");
+  const auto r = run_flowfold("'" + model.string() + "' -o " + (dir / "r.svg").string() + " --max-iterations 2000 --quiet");
+  REQUIRE(r.code == 0);
+  // Every path coordinate of every page (mm, 210 × 297; glyph outlines sit around their own origin, a few mm):
+  // its faces' colour fill was grown about each sliver's incentre and reached kilometres out, crossing every page.
+  int pages = 0;
+  double lo = 0, hi = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    ++pages;
+    const std::string svg = read_file(e.path());
+    for (size_t at = svg.find(" d=\""); at != std::string::npos; at = svg.find(" d=\"", at + 1)) {
+      std::istringstream d(svg.substr(at + 4, svg.find('"', at + 4) - at - 4));
+      for (std::string tok; d >> tok;)
+        if (std::isdigit(static_cast<unsigned char>(tok.back()))) lo = std::min(lo, std::stod(tok)), hi = std::max(hi, std::stod(tok));
+    }
+  }
+  CHECK(pages >= 1);
+  CHECK(lo >= -50);
+  CHECK(hi <= 350);
+  fs::remove_all(dir);
+}

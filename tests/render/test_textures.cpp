@@ -2,6 +2,7 @@
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <cstring>
 #include <set>
 
@@ -111,6 +112,61 @@ TEST_CASE("textures: the textured box's faces show the texture at their UVs") {
   cairo_surface_destroy(tex);
   CHECK(compared > 12);
   CHECK(matched == compared);
+}
+
+namespace {
+/// Distance from p to the closed triangle t.
+double distance_to_triangle(const Vec2& p, const std::array<Vec2, 3>& t) {
+  auto side = [](const Vec2& a, const Vec2& b, const Vec2& q) { return (b - a).x() * (q - a).y() - (b - a).y() * (q - a).x(); };
+  const double s0 = side(t[0], t[1], p), s1 = side(t[1], t[2], p), s2 = side(t[2], t[0], p);
+  if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return 0;
+  double best = 1e300;
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 a = t[k], b = t[(k + 1) % 3];
+    const double u = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + u * (b - a) - p).norm());
+  }
+  return best;
+}
+}  // namespace
+
+TEST_CASE("textures: the bleed grows a face by its width, and a sliver's corners by at most four widths") {
+  Mesh mesh = make_cube(1.0);
+  Material m;
+  m.base_color = {0, 0, 0, 1};
+  mesh.materials = {m};
+  mesh.face_material.assign(mesh.num_faces(), 0);
+  const TexturePainter painter(mesh);
+  const double px = 4, bleed = 2;  // pixels per mm; a wide bleed so it spans pixels
+  // A plain triangle, and a needle 60 mm long and 0.01 mm wide (assimp's regr01.obj has such faces: grown about
+  // its incentre by the full bleed, its corners went kilometres out and its fill crossed the page).
+  for (const std::array<Vec2, 3>& t : {std::array<Vec2, 3>{Vec2(20, 20), Vec2(60, 20), Vec2(20, 60)},
+                                       std::array<Vec2, 3>{Vec2(10, 40), Vec2(70, 40), Vec2(70, 40.01)}}) {
+    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(80 * px), static_cast<int>(80 * px));
+    cairo_t* cr = cairo_create(img);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_scale(cr, px, px);
+    painter.paint_face(cr, 0, t, bleed);
+    cairo_destroy(cr);
+    double farthest = 0;
+    int inked = 0;
+    for (int y = 0; y < 80 * px; ++y)
+      for (int x = 0; x < 80 * px; ++x)
+        if (pixel(img, x, y).r < 128) {
+          ++inked;
+          farthest = std::max(farthest, distance_to_triangle(Vec2((x + 0.5) / px, (y + 0.5) / px), t));
+        }
+    const bool needle = t[2].y() - t[1].y() < 1;
+    CAPTURE(needle);
+    CHECK(inked > 0);
+    CHECK(farthest <= 4 * bleed + 1 / px);
+    if (!needle) {
+      CHECK(farthest >= bleed - 1 / px);  // the sides move out by the whole bleed
+      CHECK(pixel(img, static_cast<int>(40 * px), static_cast<int>((20 - bleed / 2) * px)).r < 128);
+    }
+    cairo_surface_destroy(img);
+  }
 }
 
 TEST_CASE("textures: without a texture a face gets its material's base colour, sRGB") {
