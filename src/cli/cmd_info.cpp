@@ -122,14 +122,16 @@ std::string to_text(const std::string& path, const LoadInfo& info, const Mesh& m
   if (r.orientation_cuts > 0)
     o << " after orientation cuts: " << r.non_orientable_components << " non-orientable component"
       << (r.non_orientable_components == 1 ? "" : "s") << " (first conflict at input face "
-      << r.first_non_orientable_face << ") cut along " << r.orientation_cuts << " edges";
+      << r.first_non_orientable_face << ") cut along " << r.orientation_cuts << " edge"
+      << (r.orientation_cuts == 1 ? "" : "s");
   o << "\n";
   o << "  non-finite   " << r.non_finite_vertices << " vertices\n";
   o << "  repaired     " << r.flipped_faces << " faces flipped, " << r.degenerate_faces << " degenerate and "
     << r.duplicate_faces << " duplicate faces removed, " << r.unused_vertices << " unused vertices removed, "
     << r.split_vertices << " vertices split where fans touch";
   if (r.orientation_cuts > 0)
-    o << ", " << r.orientation_cuts << " edges cut for orientation (" << r.orientation_cut_vertices
+    o << ", " << r.orientation_cuts << (r.orientation_cuts == 1 ? " edge" : " edges") << " cut for orientation ("
+      << r.orientation_cut_vertices
       << " vertices added)";
   o << "\n";
   if (!r.bbox.empty())
