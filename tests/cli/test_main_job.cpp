@@ -207,7 +207,8 @@ TEST_CASE("assimp's regr01.obj (needle faces) draws nothing far off its A4 pages
     return;
   }
   const fs::path dir = scratch_dir("regr01");
-  const auto r = run_flowfold("'" + model.string() + "' -o " + (dir / "r.svg").string() + " --max-iterations 2000 --quiet");
+  const auto r = run_flowfold("'" + model.string() + "' -o " + (dir / "r.svg").string() +
+                              " --exact --max-iterations 300 --tabs none --quiet");  // 4 s under ASan
   REQUIRE(r.code == 0);
   // Every path coordinate of every page (mm, 210 × 297; glyph outlines sit around their own origin, a few mm):
   // its faces' colour fill was grown about each sliver's incentre and reached kilometres out, crossing every page.
