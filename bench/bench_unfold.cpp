@@ -1,7 +1,7 @@
 // Benchmark of Tabu Unfolding (not a timed test): generated meshes at several sizes, several seeds, plain
 // Tabu (the paper's) against our defaults (fast_tabu_options) in the same run. Every reported success is a
 // net verified by check_net (brute-force overlap count, lengths, orientation, hinges).
-//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-sK|both|all|new|order|A,B,...] [--progress]
+//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|both|all|new|order|A,B,...] [--progress]
 //                [--model FILE]... (real models instead of the generated ones)
 // Prints a Markdown table: mesh, faces, variant, successes/seeds, median seconds and iterations (successes only).
 #include <algorithm>
@@ -53,7 +53,8 @@ Mesh make_case(const std::string& name, int faces) {
 //   fast-v1: fast as of commit 6b3488b (greedy start + cheap_first), rebuilding the preorder every iteration.
 //   fast-v2: fast-v1 + skip_hopeless + root_at_partner (commit e24d3b1), still rebuilding the preorder.
 //   fast-nofan: fast-v2 without the O(n) preorder rebuild (same moves as fast-v2).
-//   fast:    fast-nofan + fan_moves (improving moves at the faces around the vertices f shares with its partner).
+//   fast-norestart: fast-nofan + fan_moves (improving moves at the faces around the vertices f shares with its partner).
+//   fast:    fast-norestart + restart_factor 1 (fresh start trees for the overlapping pieces after n iterations without a new best).
 // plain-order: plain rebuilding the preorder (plain as of commit 6b3488b; same moves as plain).
 void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant == "fast-bottom-up" || variant == "fast-v1" || variant == "fast-v2" || variant == "plain-order")
@@ -62,6 +63,9 @@ void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant.rfind("fast-p", 0) == 0) opt.partner_percent = std::atoi(variant.c_str() + 6);  // fast-p50
   if (variant == "fast-bottom-up") opt.cheap_first = false;
   if (variant == "fast-nostall") opt.stall_factor = 0;
+  if (variant == "fast-norestart" || variant == "fast-nofan" || variant == "fast-v1" || variant == "fast-v2" ||
+      variant == "fast-bottom-up")
+    opt.restart_factor = 0;
   if (variant == "fast-nofan" || variant == "fast-v1" || variant == "fast-v2" || variant == "fast-bottom-up") opt.fan_moves = false;
   if (variant.rfind("fast-w", 0) == 0) opt.worsen_limit = std::atoi(variant.c_str() + 6);  // fast-w20
   if (variant.rfind("fast-s", 0) == 0 && variant != "fast-nostall") opt.stall_factor = std::atol(variant.c_str() + 6);  // fast-s200
@@ -128,7 +132,7 @@ int main(int argc, char** argv) {
                               : std::vector<std::string>{v};
     } else {
       std::fprintf(stderr, "usage: bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] "
-                           "[--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-sK|both|all|new|order|A,B,...] [--progress] [--model FILE]...\n");
+                           "[--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|both|all|new|order|A,B,...] [--progress] [--model FILE]...\n");
       return 2;
     }
   }

@@ -124,9 +124,11 @@ class Solver {
         ++since_best;
       }
       if (since_best > 0 && since_best % clear_after_ == 0) tabu_.clear();
-      if (opt_.restart_after > 0 && since_best >= opt_.restart_after) {
+      const bool restart = (opt_.restart_after > 0 && since_best >= opt_.restart_after) ||
+                           (opt_.restart_factor > 0 && since_best >= opt_.restart_factor * overlapping_piece_faces_);
+      if (restart) {
         save_if_best();
-        start_fresh(std::max(1, opt_.start_trials));
+        restart_overlapping_pieces();
         ++result.restarts;
         run_best = index_->total();
         since_best = 0;
@@ -202,6 +204,21 @@ class Solver {
       if (best_count == 0) break;
     }
     reset(best);
+  }
+
+  // A fresh start tree for the pieces that still overlap; the others keep their nets.
+  void restart_overlapping_pieces() {
+    const std::vector<int> current = tree_->parents();
+    const std::vector<int> counts = piece_count_;
+    start_fresh(std::max(1, opt_.start_trials));
+    std::vector<int> parent = tree_->parents();
+    bool kept = false;
+    for (size_t f = 0; f < parent.size(); ++f)
+      if (counts[component_[f]] == 0) {
+        parent[f] = current[f];
+        kept = true;
+      }
+    if (kept) reset(parent);
   }
 
   void save_if_best() {
@@ -392,6 +409,8 @@ TabuOptions fast_tabu_options() {
   o.start_trials = 1;
   o.climb_limit = 0;
   o.restart_after = 0;
+  // Torus 4 988 and 9 760: the seeds that took 10-30x the median iterations were cut 2-8x (docs/benchmarks.md).
+  o.restart_factor = 1.0;
   o.cheap_first = true;
   o.skip_hopeless = true;
   o.root_at_partner = true;

@@ -30,7 +30,11 @@ struct TabuOptions {
   /// Our additions to the paper's Tabu (all off = plain Tabu as the paper describes it):
   int start_trials = 1;          ///< Steepest Edge directions tried at the start; the one with fewest overlaps wins
   int climb_limit = 0;           ///< nodes tried per climb towards the root; 0 = up to the root (paper)
-  long restart_after = 0;        ///< iterations without a new best before a fresh Steepest Edge start; 0 = never
+  long restart_after = 0;        ///< iterations without a new best of the run before a fresh start; 0 = never
+  /// Also restart after restart_factor · n iterations without a new best, n the faces of the pieces that still
+  /// overlap. A restart gives those pieces a fresh start tree (new direction); solved pieces keep their nets, and
+  /// the best net seen is kept. 0 = never.
+  double restart_factor = 0.0;
   long clear_after = 0;          ///< iterations without a new best before the tabu list is cleared; 0 = 10·m
   /// Try the nodes of the climb in order of the size of the side a move there re-places (cheapest first)
   /// instead of from the face upwards; the same moves are tried, the first improving one is usually
