@@ -228,3 +228,25 @@ TEST_CASE("assimp's regr01.obj (needle faces) draws nothing far off its A4 pages
   CHECK(hi <= 350);
   fs::remove_all(dir);
 }
+
+TEST_CASE("assimp's Wuson.off: every one of its 54 pieces unfolds overlap-free (when FLOWFOLD_TEST_MODELS is set)") {
+  const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
+  const fs::path model = std::string(env ? env : "") + "/assimp-testmodels/root/usr/share/assimp/models/OFF/Wuson.off";
+  if (!env || !fs::exists(model)) {
+    MESSAGE("FLOWFOLD_TEST_MODELS (assimp's Wuson.off) missing: skipped");
+    return;
+  }
+  // One 56-face open piece used to stay at 9 overlaps until the stall rule gave up on it; a restart of the
+  // pieces that still overlap (restart_factor) unfolds it. An iteration budget, so the run is the same anywhere.
+  const fs::path dir = scratch_dir("wuson");
+  const fs::path net = dir / "net.json";
+  const auto r = run_flowfold("unfold '" + model.string() + "' --method tabu --time-limit 0 --max-iterations 100000 --net-json " +
+                              net.string() + " --quiet");
+  CHECK(r.code == 0);
+  const std::string json = read_file(net);
+  CHECK(json.find("\"overlaps\": 0") != std::string::npos);
+  int pieces = 0;  // each piece is an object with its "faces" list (the source's "faces" is a count)
+  for (size_t at = json.find("{\"faces\": ["); at != std::string::npos; at = json.find("{\"faces\": [", at + 1)) ++pieces;
+  CHECK(pieces == 54);
+  fs::remove_all(dir);
+}
