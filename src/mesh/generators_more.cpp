@@ -58,13 +58,17 @@ Mesh make_double_torus() {
   return make_voxel_surface(nx, ny, nz, occ);
 }
 
-Mesh make_two_spheres(int subdivisions) {
-  Mesh a = make_icosphere(subdivisions);
+Mesh side_by_side(const Mesh& a, const Mesh& b, const Vec3& offset) {
   Mesh out = a;
-  const int nv = a.num_vertices();
-  for (const Vec3& p : a.positions) out.positions.push_back(p + Vec3(3, 0, 0));
-  for (const Triangle& t : a.faces) out.add_face(t[0] + nv, t[1] + nv, t[2] + nv);
+  const int nv = out.num_vertices();
+  for (const Vec3& p : b.positions) out.positions.push_back(p + offset);
+  for (const Triangle& t : b.faces) out.add_face(t[0] + nv, t[1] + nv, t[2] + nv);
   return out;
+}
+
+Mesh make_two_spheres(int subdivisions) {
+  const Mesh a = make_icosphere(subdivisions);
+  return side_by_side(a, a, Vec3(3, 0, 0));
 }
 
 Mesh make_mobius_strip(int n) {

@@ -14,6 +14,10 @@ Mesh make_voxel_surface(int nx, int ny, int nz, const std::vector<char>& occupie
 /// A genus-2 surface: the boundary of a 5×3×1 slab of voxels with two holes (voxels (1,1) and (3,1) removed).
 Mesh make_double_torus();
 
+/// `a` with a copy of `b` moved by `offset` after it (b's vertices and faces after a's, each face added as
+/// Mesh::add_face does): several components in one mesh.
+Mesh side_by_side(const Mesh& a, const Mesh& b, const Vec3& offset);
+
 /// Two disjoint icospheres of unit radius, centres 3 apart along x: two closed genus-0 components.
 Mesh make_two_spheres(int subdivisions);
 

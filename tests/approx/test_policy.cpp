@@ -99,16 +99,6 @@ TEST_CASE("an unknown method is a usage error; a genus-0 flow on a torus is a to
   CHECK_THROWS_AS(unfold_mesh(torus, topo, options), TopologyError);
 }
 
-namespace {
-Mesh side_by_side(const Mesh& a, Mesh b, const Vec3& offset) {
-  Mesh out = a;
-  const int nv = out.num_vertices();
-  for (const Vec3& p : b.positions) out.positions.push_back(p + offset);
-  for (const Triangle& t : b.faces) out.add_face(t[0] + nv, t[1] + nv, t[2] + nv);
-  return out;
-}
-}  // namespace
-
 TEST_CASE("auto approximates only the piece Tabu failed on; the open piece keeps its exact net") {
   // An open cylinder (Tabu unfolds it) beside the spiked tetrahedron (Tabu does not): on the whole model CCF2
   // could not run (open surface); per piece it runs on the closed spiked tetrahedron.

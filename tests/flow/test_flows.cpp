@@ -12,6 +12,7 @@
 #include "flow_meshes.h"
 #include "flow_metrics.h"
 #include "mesh/generators.h"
+#include "mesh/generators_more.h"
 #include "mesh/validate.h"
 
 using namespace flowfold;
@@ -197,12 +198,7 @@ TEST_CASE("flows refuse surfaces they cannot handle, with a TopologyError") {
   CHECK_NOTHROW(make_flow(FlowKind::kEnaf, open));
   CHECK_THROWS_AS(make_flow(FlowKind::kCcf0, Mesh{}), TopologyError);
   // Two spheres: not one surface.
-  Mesh two = make_icosphere(1);
-  const Mesh other = make_icosphere(1);
-  const int offset = two.num_vertices();
-  for (const Vec3& p : other.positions) two.positions.push_back(p + Vec3(3, 0, 0));
-  for (const Triangle& t : other.faces) two.add_face(t[0] + offset, t[1] + offset, t[2] + offset);
-  CHECK_THROWS_AS(make_flow(FlowKind::kCmcf, two), TopologyError);
+  CHECK_THROWS_AS(make_flow(FlowKind::kCmcf, make_two_spheres(1)), TopologyError);
 }
 
 TEST_CASE("flow names round-trip and the step limits follow the paper") {

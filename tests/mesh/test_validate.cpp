@@ -70,14 +70,9 @@ TEST_CASE("a non-manifold edge (three sheets on one edge) is split: one consiste
 
 TEST_CASE("two cubes sharing an edge come apart at it, each keeping its hinges there") {
   // Cube 2 is cube 1 moved by (1, 1, 0): they share the edge x = y = 1 (4 faces on it, 2 per cube).
-  Mesh two = make_cube(1.0);
-  const Mesh second = make_cube(1.0);
-  const int nv = two.num_vertices();
-  const Vec3 shift(1.0, 1.0, 0.0);
-  Vec3 lo = two.positions[0];
-  for (const Vec3& p : two.positions) lo = lo.cwiseMin(p);
-  for (const Vec3& p : second.positions) two.positions.push_back(p + shift);
-  for (const Triangle& t : second.faces) two.add_face(t[0] + nv, t[1] + nv, t[2] + nv);
+  const Mesh cube = make_cube(1.0);
+  Mesh two = side_by_side(cube, cube, Vec3(1.0, 1.0, 0.0));
+  const int nv = cube.num_vertices();
   // Weld the shared edge: vertices of cube 2 that land on cube 1's.
   std::vector<int> remap(two.num_vertices());
   for (int v = 0; v < two.num_vertices(); ++v) {

@@ -2,6 +2,7 @@
 
 #include "core/random.h"
 #include "mesh/generators.h"
+#include "mesh/generators_more.h"
 #include "mesh/topology.h"
 #include "unfold/hard_meshes.h"
 #include "unfold/initial_tree.h"
@@ -93,12 +94,7 @@ TEST_CASE("incremental overlap count equals brute force on a spiky sphere") {
 }
 
 TEST_CASE("incremental overlap count equals brute force on two components and a torus") {
-  Mesh two = make_icosphere(1);
-  const Mesh other = make_pillow(3, 2);
-  const int base = two.num_vertices();
-  for (const auto& p : other.positions) two.positions.push_back(p);
-  for (const auto& t : other.faces) two.add_face(t[0] + base, t[1] + base, t[2] + base);
-  random_moves_match_brute_force(two, 800, 5);
+  random_moves_match_brute_force(side_by_side(make_icosphere(1), make_pillow(3, 2), Vec3::Zero()), 800, 5);
   random_moves_match_brute_force(make_torus(2.0, 0.6, 12, 6), 800, 6);
 }
 

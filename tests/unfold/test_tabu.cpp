@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "mesh/generators.h"
+#include "mesh/generators_more.h"
 #include "mesh/topology.h"
 #include "mesh/validate.h"
 #include "unfold/hard_meshes.h"
@@ -155,11 +156,7 @@ TEST_CASE("Tabu is deterministic for a seed and an iteration budget") {
 }
 
 TEST_CASE("each component is its own piece; Steepest Edge and breadth-first starts are spanning forests") {
-  Mesh two = make_icosphere(1);
-  const Mesh torus = make_torus(3.0, 1.0, 10, 6);
-  const int base = two.num_vertices();
-  for (const auto& p : torus.positions) two.positions.push_back(p + Vec3(5, 0, 0));
-  for (const auto& t : torus.faces) two.add_face(t[0] + base, t[1] + base, t[2] + base);
+  const Mesh two = side_by_side(make_icosphere(1), make_torus(3.0, 1.0, 10, 6), Vec3(5, 0, 0));
   const Topology topo = build_topology(two.num_vertices(), two.faces);
   Rng rng(3);
   for (int i = 0; i < 10; ++i) {
@@ -214,11 +211,7 @@ TEST_CASE("hard meshes: the hand is a closed genus-0 limb mesh, the plate a clos
 
 TEST_CASE("Tabu's per-piece overlap counts of its best net equal a brute-force count of each piece") {
   // Two spiky spheres side by side, a few iterations: both pieces are left overlapping, by different counts.
-  Mesh mesh = make_spiky_sphere(2, 0.4, 1.5, 3);
-  const Mesh other = make_spiky_sphere(2, 0.4, 1.5, 4);
-  const int nv = mesh.num_vertices();
-  for (const Vec3& p : other.positions) mesh.positions.push_back(p + Vec3(10, 0, 0));
-  for (const Triangle& t : other.faces) mesh.add_face(t[0] + nv, t[1] + nv, t[2] + nv);
+  const Mesh mesh = side_by_side(make_spiky_sphere(2, 0.4, 1.5, 3), make_spiky_sphere(2, 0.4, 1.5, 4), Vec3(10, 0, 0));
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
   for (const long budget : {1L, 5L, 200L}) {
     CAPTURE(budget);

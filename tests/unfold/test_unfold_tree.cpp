@@ -4,6 +4,7 @@
 
 #include "core/random.h"
 #include "mesh/generators.h"
+#include "mesh/generators_more.h"
 #include "mesh/topology.h"
 #include "unfold/hard_meshes.h"
 #include "unfold/initial_tree.h"
@@ -32,11 +33,7 @@ void fresh_sizes(const std::vector<int>& parent, std::vector<int>& size, std::ve
 
 TEST_CASE("subtree sizes and splits kept under reroots and moves equal a fresh computation") {
   // Two pieces: a torus and a spiky sphere side by side.
-  Mesh mesh = make_torus(2.0, 0.6, 12, 6);
-  const Mesh other = make_spiky_sphere(2, 0.4, 1.5, 9);
-  const int base = mesh.num_vertices();
-  for (const auto& p : other.positions) mesh.positions.push_back(p + Vec3(6, 0, 0));
-  for (const auto& t : other.faces) mesh.add_face(t[0] + base, t[1] + base, t[2] + base);
+  const Mesh mesh = side_by_side(make_torus(2.0, 0.6, 12, 6), make_spiky_sphere(2, 0.4, 1.5, 9), Vec3(6, 0, 0));
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
   const int n = mesh.num_faces();
   Rng rng(11);
