@@ -1,5 +1,5 @@
 # One test executable per module: tests/<module>/*.cpp, sharing tests/support/ (doctest main, mesh helpers).
-add_library(flowfold_test_support STATIC support/doctest_main.cpp support/cli_support.cpp)
+add_library(flowfold_test_support STATIC support/doctest_main.cpp support/cli_support.cpp support/test_models.cpp)
 target_link_libraries(flowfold_test_support PUBLIC doctest::doctest flowfold_core)
 target_include_directories(flowfold_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(flowfold_test_support PUBLIC

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "support/cli_support.h"
+#include "support/test_models.h"
 
 namespace fs = std::filesystem;
 
@@ -22,6 +23,7 @@ using flowfold::test::read_file;
 using flowfold::test::run_command;
 using flowfold::test::run_flowfold;
 using flowfold::test::scratch_dir;
+using flowfold::test::fetched_model;
 
 std::string example(const std::string& name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
 
@@ -200,14 +202,13 @@ TEST_CASE("a non-manifold edge is split, not refused: three sheets on one edge p
 }
 
 TEST_CASE("assimp's regr01.obj (needle faces) draws nothing far off its A4 pages (when FLOWFOLD_TEST_MODELS is set)") {
-  const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
-  const fs::path model = std::string(env ? env : "") + "/assimp-testmodels/root/usr/share/assimp/models/OBJ/regr01.obj";
-  if (!env || !fs::exists(model)) {
+  const std::string model = fetched_model("assimp-testmodels/root/usr/share/assimp/models/OBJ/regr01.obj");
+  if (model.empty()) {
     MESSAGE("FLOWFOLD_TEST_MODELS (assimp's regr01.obj) missing: skipped");
     return;
   }
   const fs::path dir = scratch_dir("regr01");
-  const auto r = run_flowfold("'" + model.string() + "' -o " + (dir / "r.svg").string() +
+  const auto r = run_flowfold("'" + model + "' -o " + (dir / "r.svg").string() +
                               " --exact --max-iterations 300 --tabs none --quiet");  // 4 s under ASan
   REQUIRE(r.code == 0);
   // Every path coordinate of every page (mm, 210 × 297; glyph outlines sit around their own origin, a few mm):
@@ -230,9 +231,8 @@ TEST_CASE("assimp's regr01.obj (needle faces) draws nothing far off its A4 pages
 }
 
 TEST_CASE("assimp's Wuson.off: every one of its 54 pieces unfolds overlap-free (when FLOWFOLD_TEST_MODELS is set)") {
-  const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
-  const fs::path model = std::string(env ? env : "") + "/assimp-testmodels/root/usr/share/assimp/models/OFF/Wuson.off";
-  if (!env || !fs::exists(model)) {
+  const std::string model = fetched_model("assimp-testmodels/root/usr/share/assimp/models/OFF/Wuson.off");
+  if (model.empty()) {
     MESSAGE("FLOWFOLD_TEST_MODELS (assimp's Wuson.off) missing: skipped");
     return;
   }
@@ -240,7 +240,7 @@ TEST_CASE("assimp's Wuson.off: every one of its 54 pieces unfolds overlap-free (
   // pieces that still overlap (restart_factor) unfolds it. An iteration budget, so the run is the same anywhere.
   const fs::path dir = scratch_dir("wuson");
   const fs::path net = dir / "net.json";
-  const auto r = run_flowfold("unfold '" + model.string() + "' --method tabu --time-limit 0 --max-iterations 100000 --net-json " +
+  const auto r = run_flowfold("unfold '" + model + "' --method tabu --time-limit 0 --max-iterations 100000 --net-json " +
                               net.string() + " --quiet");
   CHECK(r.code == 0);
   const std::string json = read_file(net);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "support/cli_support.h"
+#include "support/test_models.h"
 
 using namespace flowfold::test;
 
@@ -40,10 +41,8 @@ std::vector<std::string> lines_of(const std::string& s) {
 }  // namespace
 
 TEST_CASE("texture CLI: assimp's JPEG-textured spider prints to a PDF that embeds each JPEG once") {
-  const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
-  const std::filesystem::path model =
-      std::string(env ? env : "") + "/assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj";
-  if (!env || !std::filesystem::exists(model)) {
+  const std::filesystem::path model = fetched_model("assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj");
+  if (model.empty()) {
     MESSAGE("FLOWFOLD_TEST_MODELS (assimp's spider) missing: skipped");
     return;
   }
@@ -69,10 +68,9 @@ TEST_CASE("texture CLI: assimp's JPEG-textured spider prints to a PDF that embed
 }
 
 TEST_CASE("texture CLI: the clamped glTF sample TextureTransformTest prints to a PDF qpdf --check passes") {
-  const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
-  const std::filesystem::path model = std::string(env ? env : "") +
-      "/assimp-testmodels/root/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf";
-  if (!env || !std::filesystem::exists(model)) {
+  const std::filesystem::path model =
+      fetched_model("assimp-testmodels/root/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf");
+  if (model.empty()) {
     MESSAGE("FLOWFOLD_TEST_MODELS (glTF sample TextureTransformTest) missing: skipped");
     return;
   }

@@ -24,9 +24,11 @@
 #include "render/image_decode.h"
 #include "render/render.h"
 #include "render/texture.h"
+#include "support/test_models.h"
 
 using namespace flowfold;
 using namespace flowfold::testing;
+using flowfold::test::fetched_model;
 
 namespace {
 
@@ -82,14 +84,6 @@ int tinted_byte(int v, double factor) {
   const double t = lin * factor;
   const double s = t <= 0.0031308 ? 12.92 * t : 1.055 * std::pow(t, 1 / 2.4) - 0.055;
   return static_cast<int>(std::lround(255 * s));
-}
-
-/// `relative` under FLOWFOLD_TEST_MODELS (the fetched real models), or "" when that is unset or lacks it.
-std::string fetched_model(const std::string& relative) {
-  const char* env = std::getenv("FLOWFOLD_TEST_MODELS");
-  if (!env || !*env) return "";
-  const std::string path = std::string(env) + "/" + relative;
-  return std::filesystem::exists(path) ? path : "";
 }
 
 }  // namespace
