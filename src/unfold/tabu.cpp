@@ -271,7 +271,7 @@ class Solver {
         for (int b = 0; b < 3; ++b) shared |= mesh_.faces[r][b] == vert;
         if (!shared) continue;
         for (int x : vertex_faces_[vert])
-          if (on_path_[x] != path_stamp_ && on_path_[x] != path_stamp_ + 1 && tree_->parent(x) >= 0) {
+          if (on_path_[x] < path_stamp_ && tree_->parent(x) >= 0) {  // not on the path nor added yet
             on_path_[x] = path_stamp_ + 1;
             path_.push_back(x);
           }
@@ -309,12 +309,12 @@ class Solver {
       const int old_cross = index_->cross_count(side.faces, in_side);
       // Fan faces (off the path) only offer improving moves; the least bad move stays one of the path's.
       const bool off_path = on_path_[v] == path_stamp_ + 1;
-      const int skip_bound = off_path ? std::min(best_delta, 0) : best_delta;
-      // delta >= -old_cross: with old_cross + skip_bound <= 0 no move at v is better than the best one.
-      if (opt_.skip_hopeless && skip_bound != INT_MAX && static_cast<long>(old_cross) + skip_bound <= 0) continue;
+      auto to_beat = [&] { return off_path ? std::min(best_delta, 0) : best_delta; };  // best_delta changes below
+      // delta >= -old_cross: with old_cross + to_beat() <= 0 no move at v is better than the best one.
+      if (opt_.skip_hopeless && to_beat() != INT_MAX && static_cast<long>(old_cross) + to_beat() <= 0) continue;
       for (int ci = 0; ci < nc; ++ci) {
         const int k = cand[ci];
-        const int bound = off_path ? std::min(best_delta, 0) : best_delta;
+        const int bound = to_beat();
         // Place and count face by face, outward from the new hinge: stop as soon as the move cannot beat the
         // best one, before placing the rest of the side.
         const long stop_above = bound == INT_MAX ? LONG_MAX : static_cast<long>(old_cross) + bound - 1;
