@@ -9,6 +9,7 @@
 
 #include <Eigen/SVD>
 
+#include "layout/geometry2d.h"
 #include "render/image_decode.h"
 
 namespace flowfold {
@@ -23,7 +24,7 @@ constexpr double kBleedMiterLimit = 4;
 /// unlimited mitre goes out d / sin(half the corner's angle): kilometres for the needles of assimp's
 /// regr01.obj, whose fill then crossed every page.
 std::vector<Vec2> grown(const std::array<Vec2, 3>& t, double d) {
-  const double area2 = (t[1] - t[0]).x() * (t[2] - t[0]).y() - (t[1] - t[0]).y() * (t[2] - t[0]).x();
+  const double area2 = cross2(t[0], t[1], t[2]);
   if (!(std::abs(area2) > 0) || d <= 0) return {t[0], t[1], t[2]};
   // Outward unit normal of side k, from t[k] to t[k + 1]: the interior is on its left when area2 > 0.
   auto normal = [&](int k) {
