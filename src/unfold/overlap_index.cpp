@@ -54,7 +54,7 @@ OverlapIndex::CellRange OverlapIndex::cells_of(const Box& b) const {
   return {cell_coord(b.x0), cell_coord(b.y0), cell_coord(b.x1), cell_coord(b.y1)};
 }
 
-const std::vector<int>* OverlapIndex::find_hashed_cell(std::int64_t ix, std::int64_t iy) const {
+const OverlapIndex::Cell* OverlapIndex::find_hashed_cell(std::int64_t ix, std::int64_t iy) const {
   const std::uint64_t key = pack(ix, iy);
   const size_t m = keys_.size() - 1;
   for (size_t i = mix(key) & m;; i = (i + 1) & m) {
@@ -82,7 +82,7 @@ void OverlapIndex::make_dense_window(const std::vector<int>& faces) {
   dense_.assign(static_cast<size_t>(w * h), -1);
 }
 
-std::vector<int>& OverlapIndex::cell(std::int64_t ix, std::int64_t iy) {
+OverlapIndex::Cell& OverlapIndex::cell(std::int64_t ix, std::int64_t iy) {
   const std::int64_t dx = ix - dense_x0_, dy = iy - dense_y0_;
   if (dx >= 0 && dy >= 0 && dx < dense_w_ && dy < dense_h_) {
     int& slot = dense_[static_cast<size_t>(dy * dense_w_ + dx)];
@@ -151,15 +151,15 @@ void OverlapIndex::insert(int f) {
   boxes_[f] = stored_box(box_of(corners_[f]));
   const CellRange r = cells_of(widen(boxes_[f]));
   for (std::int64_t iy = r.iy0; iy <= r.iy1; ++iy)
-    for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) cell(ix, iy).push_back(f);
+    for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) cell(ix, iy).push_back({boxes_[f], f});
 }
 
 void OverlapIndex::remove(int f) {
   const CellRange r = cells_of(widen(boxes_[f]));
   for (std::int64_t iy = r.iy0; iy <= r.iy1; ++iy)
     for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) {
-      std::vector<int>& c = cell(ix, iy);  // exists: f was inserted there
-      auto it = std::find(c.begin(), c.end(), f);
+      Cell& c = cell(ix, iy);  // exists: f was inserted there
+      auto it = std::find_if(c.begin(), c.end(), [f](const CellEntry& e) { return e.face == f; });
       *it = c.back();
       c.pop_back();
     }

@@ -81,10 +81,17 @@ class OverlapIndex {
   struct CellRange {
     std::int64_t ix0, iy0, ix1, iy1;
   };
+  // A face listed in a cell, with its stored box beside it so a query tests boxes without a random load
+  // per candidate (the grid scan was half the time of a Tabu run at 20 000 faces).
+  struct CellEntry {
+    StoredBox box;
+    int face;
+  };
+  using Cell = std::vector<CellEntry>;
   CellRange cells_of(const Box& b) const;
   // Cells inside the dense window (the first faces' extent with a margin) are found by one array read;
   // the others, where faces wander off later, through the hash.
-  const std::vector<int>* find_cell(std::int64_t ix, std::int64_t iy) const {
+  const Cell* find_cell(std::int64_t ix, std::int64_t iy) const {
     const std::int64_t dx = ix - dense_x0_, dy = iy - dense_y0_;
     if (dx >= 0 && dy >= 0 && dx < dense_w_ && dy < dense_h_) {
       const int slot = dense_[static_cast<size_t>(dy * dense_w_ + dx)];
@@ -92,8 +99,8 @@ class OverlapIndex {
     }
     return find_hashed_cell(ix, iy);
   }
-  const std::vector<int>* find_hashed_cell(std::int64_t ix, std::int64_t iy) const;
-  std::vector<int>& cell(std::int64_t ix, std::int64_t iy);
+  const Cell* find_hashed_cell(std::int64_t ix, std::int64_t iy) const;
+  Cell& cell(std::int64_t ix, std::int64_t iy);
   void make_dense_window(const std::vector<int>& faces);
   void insert(int f);
   void remove(int f);
@@ -116,7 +123,7 @@ class OverlapIndex {
   // Open-addressing hash from packed cell coordinates to a slot in cells_ (cells are never removed).
   std::vector<std::uint64_t> keys_;
   std::vector<int> slots_;
-  std::vector<std::vector<int>> cells_;
+  std::vector<Cell> cells_;
   std::int64_t dense_x0_ = 0, dense_y0_ = 0, dense_w_ = 0, dense_h_ = 0;
   std::vector<int> dense_;  // slot in cells_ per window cell, -1 for none yet
   size_t hashed_cells_ = 0;
@@ -139,13 +146,15 @@ void OverlapIndex::query(const Box& b, int self, Visit&& visit) const {
   }
   for (std::int64_t iy = r.iy0; iy <= r.iy1; ++iy)
     for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) {
-      const std::vector<int>* c = find_cell(ix, iy);
+      const Cell* c = find_cell(ix, iy);
       if (!c) continue;
-      for (int g : *c) {
+      for (const CellEntry& e : *c) {
+        const StoredBox& o = e.box;
+        if (o.x0 >= b.x1 || b.x0 >= o.x1 || o.y0 >= b.y1 || b.y0 >= o.y1) continue;  // interiors apart
+        const int g = e.face;
+        // A face whose box misses b misses it in every cell, so marking only the hits keeps the first-seen order.
         if (g == self || seen_[g] == seen_stamp_) continue;
         seen_[g] = seen_stamp_;
-        const StoredBox& o = boxes_[g];
-        if (o.x0 >= b.x1 || b.x0 >= o.x1 || o.y0 >= b.y1 || b.y0 >= o.y1) continue;  // interiors apart
         visit(g);
       }
     }
