@@ -30,16 +30,21 @@ Corners2 place_root_face(const Mesh& mesh, int f) {
   return out;
 }
 
+EdgeFrame face_edge_frame(const Mesh& mesh, int f, int k) {
+  return edge_frame(mesh.corner(f, k), mesh.corner(f, (k + 1) % 3), mesh.corner(f, (k + 2) % 3));
+}
+
 Corners2 place_child_face(const Mesh& mesh, const Topology& topo, int f, int k, const Corners2& g_corners) {
-  const int g = topo.neighbor[f][k];
+  return place_child_on_hinge(topo, f, k, face_edge_frame(mesh, f, k), g_corners);
+}
+
+Corners2 place_child_on_hinge(const Topology& topo, int f, int k, const EdgeFrame& th, const Corners2& g_corners) {
   const int kg = topo.neighbor_edge[f][k];
   // f's edge k runs p→q; in g (consistently oriented) the same edge runs q→p, as g's edge kg.
   const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
   Corners2 out;
   out[k] = g_corners[(kg + 1) % 3];
   out[k1] = g_corners[kg];
-  (void)g;
-  const auto th = edge_frame(mesh.corner(f, k), mesh.corner(f, k1), mesh.corner(f, k2));
   const Vec2 e = out[k1] - out[k];
   const Vec2 left(-e.y(), e.x());
   out[k2] = out[k] + th[0] * e + th[1] * left;

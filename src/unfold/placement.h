@@ -22,6 +22,14 @@ Corners2 place_root_face(const Mesh& mesh, int f);
 /// \pre topo.neighbor[f][k] == g.
 Corners2 place_child_face(const Mesh& mesh, const Topology& topo, int f, int k, const Corners2& g_corners);
 
+/// Where face f's third corner lies in the frame of its edge k (corner k → k+1): along = t·|edge|,
+/// across (left) = h·|edge|, returned as (t, h). Depends on the 3D face only, so a tree can keep it per edge.
+using EdgeFrame = std::array<double, 2>;
+EdgeFrame face_edge_frame(const Mesh& mesh, int f, int k);
+
+/// place_child_face with f's edge frame `th` = face_edge_frame(mesh, f, k) given: the very same doubles.
+Corners2 place_child_on_hinge(const Topology& topo, int f, int k, const EdgeFrame& th, const Corners2& g_corners);
+
 /// The edge index k of f (0..2) that f shares with its dual neighbour g, or -1 if they are not neighbours.
 int shared_edge(const Topology& topo, int f, int g);
 

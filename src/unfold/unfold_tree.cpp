@@ -19,6 +19,9 @@ UnfoldTree::UnfoldTree(const Mesh& mesh, const Topology& topo, const std::vector
     hinge_[parent_[f]][topo.neighbor_edge[f][k]] = 1;
   }
   corners_ = net.corners;
+  frame_.resize(n);
+  for (int f = 0; f < n; ++f)
+    for (int k = 0; k < 3; ++k) frame_[f][k] = face_edge_frame(mesh, f, k);
   // Sizes and pieces from the net's pieces (parents first, so a reverse sweep sees children first).
   size_.assign(n, 1);
   piece_.assign(n, -1);
@@ -154,39 +157,8 @@ void UnfoldTree::add_size_upwards(int f, int delta) {
   for (; f >= 0; f = parent_[f]) size_[f] += delta;
 }
 
-bool UnfoldTree::place_side_from(int start, int start_edge, const Corners2& anchor, std::vector<Corners2>& out,
-                                 const std::function<bool(int, const Corners2&)>* visit) const {
-  out.resize(split_.faces.size());
-  order_.clear();
-  ++visit_stamp_;
-  out[pos_[start]] = place_child_face(mesh_, topo_, start, start_edge, anchor);
-  visit_[start] = visit_stamp_;
-  order_.push_back(start);
-  if (visit && !(*visit)(start, out[pos_[start]])) return false;
-  for (size_t h = 0; h < order_.size(); ++h) {
-    const int f = order_[h];
-    for (int k = 0; k < 3; ++k) {
-      if (!hinge_[f][k]) continue;
-      const int g = topo_.neighbor[f][k];
-      if (mark_[g] != stamp_ || visit_[g] == visit_stamp_) continue;
-      visit_[g] = visit_stamp_;
-      out[pos_[g]] = place_child_face(mesh_, topo_, g, topo_.neighbor_edge[f][k], out[pos_[f]]);
-      order_.push_back(g);
-      if (visit && !(*visit)(g, out[pos_[g]])) return false;
-    }
-  }
-  return true;
-}
-
-void UnfoldTree::place_split(int k, std::vector<Corners2>& out) const { place_split_until(k, out, nullptr); }
-
-bool UnfoldTree::place_split_until(int k, std::vector<Corners2>& out,
-                                   const std::function<bool(int, const Corners2&)>& visit) const {
-  const int v = split_.v;
-  const int q = topo_.neighbor[v][k];
-  const auto* vis = visit ? &visit : nullptr;
-  if (split_.moves_subtree) return place_side_from(v, k, corners_[q], out, vis);  // v hinges on q, which stays
-  return place_side_from(q, topo_.neighbor_edge[v][k], corners_[v], out, vis);     // q hinges on v, which stays
+void UnfoldTree::place_split(int k, std::vector<Corners2>& out) const {
+  place_split_until(k, out, [](int, const Corners2&) { return true; });
 }
 
 void UnfoldTree::unlink(int v) {
@@ -233,7 +205,7 @@ std::vector<int> UnfoldTree::reattach(int v, int k) {
   }
   if (mark_[q] == stamp_) throw std::invalid_argument("reattach: new parent inside the subtree");
   std::vector<Corners2> placed;
-  place_side_from(v, k, corners_[q], placed, nullptr);
+  place_side_from(v, k, corners_[q], placed, [](int, const Corners2&) { return true; });
   commit_split(k, placed);
   return split_.faces;
 }

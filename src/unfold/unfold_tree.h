@@ -4,7 +4,6 @@
 // across v's edge k. Positions do not depend on the root, so a move may re-place either side of the cut:
 // `split` finds the smaller side in time proportional to it, and only that side is re-placed.
 // Face indices are mesh face indices; edge k of f runs from corner k to corner k+1 (mesh/topology.h).
-#include <functional>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -69,10 +68,15 @@ class UnfoldTree {
   /// split().faces. \pre edge k of v is not its hinge and neighbor[v][k] is not in v's subtree (it may be v's
   /// parent when the two share a second edge).
   void place_split(int k, std::vector<Corners2>& out) const;
-  /// As place_split, but calls visit(f, corners) as each face is placed (outward from the new hinge) and
-  /// stops early when it returns false (then `out` is incomplete). Returns whether all faces were placed.
-  bool place_split_until(int k, std::vector<Corners2>& out,
-                         const std::function<bool(int, const Corners2&)>& visit) const;
+  /// As place_split, but calls visit(f, corners) -> bool as each face is placed (outward from the new hinge)
+  /// and stops early when it returns false (then `out` is incomplete). Returns whether all faces were placed.
+  template <class Visit>
+  bool place_split_until(int k, std::vector<Corners2>& out, Visit&& visit) const {
+    const int v = split_.v;
+    const int q = topo_.neighbor[v][k];
+    if (split_.moves_subtree) return place_side_from(v, k, corners_[q], out, visit);  // v hinges on q, which stays
+    return place_side_from(q, topo_.neighbor_edge[v][k], corners_[v], out, visit);     // q hinges on v, which stays
+  }
   /// Commits the relink of the last split's v across its edge k with the corners from place_split.
   void commit_split(int k, const std::vector<Corners2>& placed);
 
@@ -88,8 +92,10 @@ class UnfoldTree {
   bool in_order(int f) const {
     return order_valid_ && tin_[f] < static_cast<int>(preorder_.size()) && preorder_[tin_[f]] == f;
   }
+  // Places the last split's side breadth-first from `start` hinged across its edge `start_edge` on `anchor`.
+  template <class Visit>
   bool place_side_from(int start, int start_edge, const Corners2& anchor, std::vector<Corners2>& out,
-                       const std::function<bool(int, const Corners2&)>* visit) const;
+                       Visit&& visit) const;
   void unlink(int v);
   void link(int v, int k);
   // Appends the preorder of f's subtree to split_, skipping the subtree of `skip` (-1: none).
@@ -103,6 +109,7 @@ class UnfoldTree {
   std::vector<int> parent_edge_;
   std::vector<std::array<char, 3>> hinge_;
   std::vector<Corners2> corners_;
+  std::vector<std::array<EdgeFrame, 3>> frame_;  // face_edge_frame per face and edge (placing is then 2D only)
   std::vector<int> size_;         // subtree size per face under the current roots
   std::vector<int> piece_;        // piece id per face (dual components; moves stay inside a piece)
   std::vector<int> piece_faces_;  // faces per piece
@@ -118,5 +125,33 @@ class UnfoldTree {
   mutable std::vector<int> order_;
   mutable std::vector<int> pos_;
 };
+
+// ---- template bodies ----
+
+template <class Visit>
+bool UnfoldTree::place_side_from(int start, int start_edge, const Corners2& anchor, std::vector<Corners2>& out,
+                                 Visit&& visit) const {
+  out.resize(split_.faces.size());
+  order_.clear();
+  ++visit_stamp_;
+  out[pos_[start]] = place_child_on_hinge(topo_, start, start_edge, frame_[start][start_edge], anchor);
+  visit_[start] = visit_stamp_;
+  order_.push_back(start);
+  if (!visit(start, out[pos_[start]])) return false;
+  for (size_t h = 0; h < order_.size(); ++h) {
+    const int f = order_[h];
+    for (int k = 0; k < 3; ++k) {
+      if (!hinge_[f][k]) continue;
+      const int g = topo_.neighbor[f][k];
+      if (mark_[g] != stamp_ || visit_[g] == visit_stamp_) continue;
+      visit_[g] = visit_stamp_;
+      const int kg = topo_.neighbor_edge[f][k];
+      out[pos_[g]] = place_child_on_hinge(topo_, g, kg, frame_[g][kg], out[pos_[f]]);
+      order_.push_back(g);
+      if (!visit(g, out[pos_[g]])) return false;
+    }
+  }
+  return true;
+}
 
 }  // namespace flowfold
