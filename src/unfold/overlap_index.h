@@ -144,13 +144,16 @@ void OverlapIndex::query(const Box& b, int self, Visit&& visit) const {
     std::fill(seen_.begin(), seen_.end(), 0u);
     seen_stamp_ = 1;
   }
+  // b rounded outwards to floats: a box apart from it is apart from b, so no pair is lost (a few more
+  // candidates reach the exact test, which rejects them); float against float, one branch per entry.
+  const StoredBox q = stored_box(b);
   for (std::int64_t iy = r.iy0; iy <= r.iy1; ++iy)
     for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) {
       const Cell* c = find_cell(ix, iy);
       if (!c) continue;
       for (const CellEntry& e : *c) {
         const StoredBox& o = e.box;
-        if (o.x0 >= b.x1 || b.x0 >= o.x1 || o.y0 >= b.y1 || b.y0 >= o.y1) continue;  // interiors apart
+        if (!((o.x0 < q.x1) & (q.x0 < o.x1) & (o.y0 < q.y1) & (q.y0 < o.y1))) continue;  // interiors apart
         const int g = e.face;
         // A face whose box misses b misses it in every cell, so marking only the hits keeps the first-seen order.
         if (g == self || seen_[g] == seen_stamp_) continue;
