@@ -27,6 +27,12 @@ std::string num(double x) {
   return buf;
 }
 
+// The same verdict and reason as require_unfoldable(report, info, path), which sets the exit code.
+bool unfoldable(const LoadInfo& info, const MeshReport& r) { return info.input_triangles > 0 && r.unfoldable(); }
+std::string problem(const LoadInfo& info, const MeshReport& r) {
+  return info.input_triangles == 0 ? no_triangles_problem(info) : r.problem();
+}
+
 std::string vec(const Vec3& v) { return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")"; }
 
 nlohmann::ordered_json to_json(const std::string& path, const LoadInfo& info, const Mesh& mesh,
@@ -35,7 +41,11 @@ nlohmann::ordered_json to_json(const std::string& path, const LoadInfo& info, co
   J j;
   j["file"] = path;
   j["format"] = info.format;
-  j["input"] = {{"vertices", info.input_vertices}, {"polygons", info.input_polygons}};
+  j["input"] = {{"vertices", info.input_vertices},
+                {"polygons", info.input_polygons},
+                {"triangles", info.input_triangles},
+                {"points", info.points},
+                {"line_segments", info.line_segments}};
   j["weld"] = {{"vertices_before", info.weld.vertices_before},
                {"vertices_after", info.weld.vertices_after},
                {"unreferenced", info.weld.unreferenced},
@@ -87,8 +97,8 @@ nlohmann::ordered_json to_json(const std::string& path, const LoadInfo& info, co
   }
   j["materials"] = mats;
   j["warnings"] = info.warnings;
-  j["unfoldable"] = r.unfoldable();
-  if (!r.unfoldable()) j["problem"] = r.problem();
+  j["unfoldable"] = unfoldable(info, r);
+  if (!unfoldable(info, r)) j["problem"] = problem(info, r);
   return j;
 }
 
@@ -145,7 +155,7 @@ std::string to_text(const std::string& path, const LoadInfo& info, const Mesh& m
     o << "\n";
   }
   for (const std::string& w : info.warnings) o << "  warning      " << w << "\n";
-  o << "  unfoldable   " << (r.unfoldable() ? "yes" : "no: " + r.problem()) << "\n";
+  o << "  unfoldable   " << (unfoldable(info, r) ? "yes" : "no: " + problem(info, r)) << "\n";
   return o.str();
 }
 
@@ -165,7 +175,7 @@ std::function<int()> setup_info(CLI::App& app, const GlobalOptions&) {
     if (args->json) std::cout << to_json(args->path, info, mesh, report).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     else std::cout << to_text(args->path, info, mesh, report);
     std::cout.flush();
-    require_unfoldable(report, args->path);
+    require_unfoldable(report, info, args->path);
     return static_cast<int>(kExitOk);
   };
 }

@@ -162,6 +162,9 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options, LoadInfo& in
   info.format = io::format_name(format);
   info.input_vertices = mesh.num_vertices();
   info.input_polygons = static_cast<int>(std::set<int>(mesh.face_polygon.begin(), mesh.face_polygon.end()).size());
+  info.input_triangles = mesh.num_faces();
+  info.points = read.points;
+  info.line_segments = read.line_segments;
   info.warnings = std::move(read.warnings);
   info.weld = weld_vertices(mesh, options.weld_tolerance);
   return mesh;

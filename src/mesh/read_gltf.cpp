@@ -4,7 +4,9 @@
 // a path for the print stage).
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -337,6 +339,21 @@ struct Builder {
     if (warned.insert(w).second) result.warnings.push_back(w);
   }
 
+  /// Adds a skipped POINTS or LINE* primitive's elements to result.points / line_segments (for the message).
+  void count_points_and_lines(const tinygltf::Primitive& prim, int mode) {
+    size_t n = 0;
+    auto count_of = [&](int accessor) {
+      return accessor >= 0 && accessor < static_cast<int>(model.accessors.size()) ? model.accessors[accessor].count : 0;
+    };
+    if (prim.indices >= 0) n = count_of(prim.indices);
+    else if (auto it = prim.attributes.find("POSITION"); it != prim.attributes.end()) n = count_of(it->second);
+    const int64_t c = static_cast<int64_t>(std::min<size_t>(n, size_t{1} << 32));  // counts are 32-bit in glTF
+    if (mode == TINYGLTF_MODE_POINTS) result.points += c;
+    else if (mode == TINYGLTF_MODE_LINE) result.line_segments += c / 2;
+    else if (mode == TINYGLTF_MODE_LINE_LOOP) result.line_segments += c >= 2 ? c : 0;
+    else if (mode == TINYGLTF_MODE_LINE_STRIP) result.line_segments += std::max<int64_t>(0, c - 1);
+  }
+
   void add_primitive(const tinygltf::Primitive& prim, const Eigen::Matrix4d& world, int mesh_index, int prim_index) {
     const std::string what = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(prim_index);
     for (const auto& [name, ext] : prim.extensions)
@@ -346,6 +363,7 @@ struct Builder {
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
       warn_once("primitives that are points or lines skipped");
+      count_points_and_lines(prim, mode);
       return;
     }
     auto pos_it = prim.attributes.find("POSITION");
@@ -552,10 +570,6 @@ ReadResult read_gltf(std::string_view bytes, bool binary, const ReadContext& con
     for (size_t m = 0; m < model.meshes.size(); ++m) builder.add_mesh(static_cast<int>(m), identity);
     if (!model.meshes.empty()) result.warnings.push_back("no nodes: every mesh placed untransformed");
   }
-  if (result.mesh.faces.empty())
-    throw InputError(context.path, builder.warned.empty()
-                                       ? "glTF without any triangles in its scene"
-                                       : "glTF without any triangles in its scene (" + *builder.warned.begin() + ")");
   return result;
 }
 

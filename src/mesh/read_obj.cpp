@@ -1,5 +1,6 @@
 // Wavefront OBJ (+ MTL): v, vt, f (n-gons, negative indices, v/vt/vn), usemtl, mtllib, map_Kd, Kd, d/Tr.
-// Everything else (vn, l, p, g, o, s, curves) is ignored.
+// Points (p) and lines (l) are counted, not unfolded; everything else (vn, g, o, s, curves) is ignored.
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -212,7 +213,12 @@ ReadResult read_obj(std::string_view text, const ReadContext& context) {
       else
         for (size_t k = 1; k < tok.size(); ++k) refs.emplace_back(tok[k]);
       for (const std::string& r : refs) read_mtl(s, r);
-    } else if (key == "vn" || key == "vp" || key == "l" || key == "p" || key == "g" || key == "o" || key == "s" ||
+    } else if (key == "p" || key == "l") {
+      // Points and polylines are listed (for the no-triangles message) but not unfolded.
+      const int n = static_cast<int>(tok.size()) - 1;
+      if (key == "p") s.result.points += n;
+      else s.result.line_segments += std::max(0, n - 1);
+    } else if (key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" ||
                key == "mg" || key == "usemap" || key == "maplib" || key == "lod" || key == "shadow_obj" ||
                key == "trace_obj" || key == "ctech" || key == "stech" || key == "cstype" || key == "deg" ||
                key == "curv" || key == "curv2" || key == "surf" || key == "parm" || key == "end" || key == "bmat" ||

@@ -113,7 +113,6 @@ ReadResult read_off(std::string_view text, const ReadContext& context) {
     }
     add_polygon_faces(mesh, corners, static_cast<int>(f), -1);
   }
-  if (mesh.faces.empty() && nv == 0) throw InputError(context.path, "OFF file with no vertices and no faces");
   if (result.warnings.size() > 5) {
     size_t n = result.warnings.size();
     result.warnings.resize(1);

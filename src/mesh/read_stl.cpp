@@ -44,7 +44,6 @@ ReadResult read_binary(std::string_view bytes, const ReadContext& context) {
     throw InputError(context.path, "truncated binary STL: header claims " + std::to_string(count) +
                                        " triangles (" + std::to_string(need) + " bytes) but the file has " +
                                        std::to_string(bytes.size()) + " bytes");
-  if (count == 0) throw InputError(context.path, "binary STL with no triangles");
   ReadResult result;
   if (need < bytes.size())
     result.warnings.push_back(std::to_string(bytes.size() - need) + " bytes after the last STL triangle ignored");
@@ -103,7 +102,6 @@ ReadResult read_ascii(std::string_view text, const ReadContext& context) {
     }
   }
   if (in_facet) throw InputError(context.path, "truncated ASCII STL: last facet not closed");
-  if (mesh.faces.empty()) throw InputError(context.path, "STL with no facets");
   return result;
 }
 

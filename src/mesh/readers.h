@@ -6,6 +6,9 @@
 // checked), face_id 0.. in input order after triangulation, face_polygon = index of the input polygon (or
 // triangle, or glTF primitive triangle), face_material, corner_uv (or empty) and materials.
 // Non-finite coordinates are kept (validate_mesh reports them); everything else that is wrong is an InputError.
+// A file that parses but holds no triangles is returned as it is (no faces): it is readable, and
+// require_unfoldable (validate.h) refuses it with exit 4, naming what it held (ReadResult::points, line_segments).
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +36,8 @@ struct ReadContext {
 struct ReadResult {
   Mesh mesh;
   std::vector<std::string> warnings;
+  int64_t points = 0;         ///< point elements listed and skipped (OBJ `p` vertices, glTF POINTS)
+  int64_t line_segments = 0;  ///< line segments listed and skipped (OBJ `l`, PLY `edge`, glTF LINES/LINE_LOOP/LINE_STRIP)
 };
 
 ReadResult read_obj(std::string_view bytes, const ReadContext& context);

@@ -497,10 +497,27 @@ void require_unfoldable(const MeshReport& report, const std::string& path) {
   if (!report.unfoldable()) throw TopologyError(path, "cannot be unfolded: " + report.problem());
 }
 
-Mesh load_valid_mesh(const std::string& path, const LoadOptions& options) {
-  Mesh mesh = load_mesh(path, options);
-  MeshReport report = validate_mesh(mesh, {});
+std::string no_triangles_problem(const LoadInfo& info) {
+  std::string held;
+  auto add = [&](int64_t n, const char* one, const char* many) {
+    if (n > 0) held += std::to_string(n) + " " + (n == 1 ? one : many) + ", ";
+  };
+  add(info.input_vertices, "vertex", "vertices");
+  add(info.points, "point", "points");
+  add(info.line_segments, "line segment", "line segments");
+  return "the file holds " + held + "0 triangles";
+}
+
+void require_unfoldable(const MeshReport& report, const LoadInfo& info, const std::string& path) {
+  if (info.input_triangles == 0) throw TopologyError(path, "cannot be unfolded: " + no_triangles_problem(info));
   require_unfoldable(report, path);
+}
+
+Mesh load_valid_mesh(const std::string& path, const LoadOptions& options) {
+  LoadInfo info;
+  Mesh mesh = load_mesh(path, options, info);
+  MeshReport report = validate_mesh(mesh, {});
+  require_unfoldable(report, info, path);
   return mesh;
 }
 

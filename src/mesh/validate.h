@@ -77,6 +77,12 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options = {});
 
 /// \throw TopologyError naming `path` and report.problem() when !report.unfoldable().
 void require_unfoldable(const MeshReport& report, const std::string& path);
+/// Why a file that parsed without a single triangle cannot be unfolded, naming what it held instead:
+/// "the file holds 8 vertices, 6 points, 0 triangles" (zero counts other than the triangles left out).
+std::string no_triangles_problem(const LoadInfo& info);
+/// As above, but a file whose reader found no triangles (info.input_triangles == 0) is refused with
+/// no_triangles_problem(info): readable, nothing to unfold, exit 4 like every other surface that cannot be made.
+void require_unfoldable(const MeshReport& report, const LoadInfo& info, const std::string& path);
 
 /// load_mesh + validate_mesh (with repair) + require_unfoldable: the mesh every unfolding command starts from.
 /// \throw InputError, UsageError (see load_mesh), TopologyError (see require_unfoldable).
