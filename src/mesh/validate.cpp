@@ -297,9 +297,10 @@ bool orientation_conflict(const Mesh& mesh, const Topology& topo, const std::vec
 // every edge where the orientation walk meets a conflict: its two faces get their own copies of its ends
 // (give_fans_own_vertices), so it becomes a boundary and the walk's tree holds each piece together with one
 // consistent orientation. Around a vertex the conflicts are even in number (its fan is a disc, which is
-// orientable), so a cut edge always separates the fans at its ends. Returns the edges cut.
-int cut_orientation_conflicts(Mesh& mesh, const Topology& topo, MeshReport& r) {
-  const std::vector<int> flip = orientation_walk(mesh, topo);
+// orientable), so a cut edge always separates the fans at its ends. Returns the edges cut; `flip` is the walk
+// over `topo` (still that of the mesh when nothing was cut, so orient need not walk again).
+int cut_orientation_conflicts(Mesh& mesh, const Topology& topo, MeshReport& r, std::vector<int>& flip) {
+  flip = orientation_walk(mesh, topo);
   std::vector<int> comp;
   const int ncomp = face_components(topo, comp);
   std::vector<char> cut(3 * mesh.faces.size(), 0), conflicted(ncomp, 0);
@@ -321,9 +322,11 @@ int cut_orientation_conflicts(Mesh& mesh, const Topology& topo, MeshReport& r) {
 
 // Makes each component's orientation consistent by breadth-first propagation over manifold edges; a conflict
 // means the component is non-orientable (a Möbius strip). Closed components end up with positive volume.
-void orient(Mesh& mesh, const Topology& topo, const std::vector<int>& comp, int ncomp, bool repair, MeshReport& r) {
+// `flip` is orientation_walk(mesh, topo) when the caller has it, else empty.
+void orient(Mesh& mesh, const Topology& topo, const std::vector<int>& comp, int ncomp, bool repair, MeshReport& r,
+            std::vector<int> flip) {
   const int nf = mesh.num_faces();
-  std::vector<int> flip = orientation_walk(mesh, topo);
+  if (static_cast<int>(flip.size()) != nf) flip = orientation_walk(mesh, topo);
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const int n = topo.neighbor[f][k];
@@ -431,9 +434,13 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
   }
   // Non-orientable components are cut into orientable pieces (only on a manifold surface: one with
   // non-manifold edges left is refused for those first).
+  std::vector<int> walk;  // the orientation walk over `topo`, kept for orient while `topo` is current
   if (r.non_manifold_edges_left == 0 && r.non_manifold_vertices_left == 0) {
-    r.orientation_cuts = cut_orientation_conflicts(m, topo, r);
-    if (r.orientation_cuts > 0) topo = build_topology(m.num_vertices(), m.faces);
+    r.orientation_cuts = cut_orientation_conflicts(m, topo, r, walk);
+    if (r.orientation_cuts > 0) {
+      topo = build_topology(m.num_vertices(), m.faces);
+      walk.clear();
+    }
   }
   r.first_non_manifold_edge = found.first_edge;
   r.first_non_manifold_edge_face = found.first_edge_face;
@@ -484,7 +491,7 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
     ++r.boundary_loops;
     ++r.components[comp[e.sides[0][0]]].boundary_loops;
   }
-  orient(m, topo, comp, ncomp, options.repair, r);
+  orient(m, topo, comp, ncomp, options.repair, r, std::move(walk));
   for (ComponentReport& c : r.components) {
     c.euler = c.vertices - c.edges + c.faces;
     int twice_genus = 2 - c.euler - c.boundary_loops;
