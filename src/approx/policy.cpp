@@ -104,7 +104,8 @@ bool best_approximation(const Mesh& mesh, const Topology& topo, const UnfoldPoli
 // their exact nets); a piece no route unfolds is segmented. The approximation budget is shared out evenly
 // over the pieces still to do.
 UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, const std::vector<int>& piece_overlaps,
-                                        const UnfoldPolicyOptions& options, std::vector<std::string>& notes) {
+                                        const UnfoldPolicyOptions& options, std::vector<std::string>& notes,
+                                        std::vector<PieceOutcome>& tally) {
   UnfoldOutcome out;
   out.net = tabu_net;
   if (out.net.positions.empty()) out.net.positions = mesh.positions;
@@ -125,18 +126,30 @@ UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, c
     const SubMesh sub = extract_faces(mesh, tabu_net.pieces[piece].faces);
     const Topology sub_topo = build_topology(sub.mesh.num_vertices(), sub.mesh.faces);
     const double budget = timed ? (options.approx_time_limit - seconds_since(t0)) / double(failing.size() - k) : 0.0;
+    // Progress names the piece among those to do, so a many-part model shows how far it is.
+    UnfoldPolicyOptions piece_options = options;
+    if (options.progress && failing.size() > 1)
+      piece_options.progress = [&options, k, n = failing.size()](const std::string& stage, double fraction,
+                                                                const std::string& detail) {
+        options.progress("piece " + std::to_string(k + 1) + " of " + std::to_string(n) + " left by Tabu, " + stage,
+                         fraction, detail);
+      };
     UnfoldOutcome best;
     std::vector<std::string> piece_notes;
     const bool found = (!timed || budget > 0.0) &&
-                       best_approximation(sub.mesh, sub_topo, options, budget, best, piece_notes, out.iterations);
+                       best_approximation(sub.mesh, sub_topo, piece_options, budget, best, piece_notes, out.iterations);
     for (const std::string& note : piece_notes) notes.push_back(label + note);
     if (!found) {
       const Net pieces = segment_net(sub.mesh, sub_topo, restrict_net(tabu_net, sub));
       merge_piece_net(out.net, piece, sub, pieces);
       notes.push_back(label + "segmented into " + std::to_string(pieces.pieces.size()) + " pieces");
       segmented = true;
+      tally[piece].route = "segmentation";
+      tally[piece].segments = static_cast<int>(pieces.pieces.size());
+      tally[piece].overlap_free = true;
       continue;
     }
+    tally[piece] = {tally[piece].faces, best.flow, true, best.approximated, best.hausdorff, 0};
     merge_piece_net(out.net, piece, sub, best.net);
     out.accumulated_overlaps += best.accumulated_overlaps;
     approximated_pieces += best.approximated;
@@ -189,6 +202,12 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
   TabuResult tabu_result = tabu_unfold(mesh, topo, tabu);
   const std::vector<int> piece_overlaps = std::move(tabu_result.piece_overlaps);
   out = from_tabu(std::move(tabu_result));
+  for (std::size_t k = 0; k < out.net.pieces.size(); ++k) {
+    PieceOutcome p;
+    p.faces = static_cast<int>(out.net.pieces[k].faces.size());
+    p.overlap_free = k < piece_overlaps.size() ? piece_overlaps[k] == 0 : out.overlap_free;
+    out.pieces.push_back(p);
+  }
   if (out.overlap_free || (method == "tabu" && !options.exact)) {
     out.seconds = seconds_since(t0);
     return out;
@@ -199,12 +218,21 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
   if (options.exact) {  // segmentation: always buildable
     out.net = segment_net(mesh, topo, tabu_net);
     out.overlap_free = true;
+    std::vector<int> piece_of(mesh.num_faces(), -1);  // Tabu's piece of each face
+    for (std::size_t k = 0; k < tabu_net.pieces.size(); ++k)
+      for (int f : tabu_net.pieces[k].faces) piece_of[f] = static_cast<int>(k);
+    for (PieceOutcome& p : out.pieces)
+      if (!p.overlap_free) p = {p.faces, "segmentation", true, false, 0.0, 0};
+    for (const auto& piece : out.net.pieces)  // an overlap-free piece stays whole; count what the others became
+      if (!piece.faces.empty() && out.pieces[piece_of[piece.faces[0]]].route == "segmentation")
+        ++out.pieces[piece_of[piece.faces[0]]].segments;
     out.notes.push_back("segmented into " + std::to_string(out.net.pieces.size()) + " pieces");
     out.seconds = seconds_since(t0);
     return out;
   }
-  UnfoldOutcome best = approximate_failed_pieces(mesh, tabu_net, piece_overlaps, options, out.notes);
+  UnfoldOutcome best = approximate_failed_pieces(mesh, tabu_net, piece_overlaps, options, out.notes, out.pieces);
   best.notes = std::move(out.notes);
+  best.pieces = std::move(out.pieces);
   best.iterations += out.iterations;
   best.seconds = seconds_since(t0);
   return best;

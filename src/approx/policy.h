@@ -38,6 +38,16 @@ struct UnfoldPolicyOptions {
 /// The methods accepted by UnfoldPolicyOptions::method.
 const std::vector<std::string>& unfold_methods();
 
+/// How one piece of Tabu's net was finished (auto, tabu and --exact routes), for the summary.
+struct PieceOutcome {
+  int faces = 0;
+  std::string route = "tabu";  ///< "tabu" (as Tabu left it), a flow name, or "segmentation"
+  bool overlap_free = true;    ///< false only for a piece the tabu route left with overlaps
+  bool approximated = false;   ///< the flow unfolded an approximation of the piece
+  double hausdorff = 0.0;      ///< that approximation's relative Hausdorff distance to the piece (its diagonal)
+  int segments = 0;            ///< pieces segmentation cut it into (route "segmentation")
+};
+
 struct UnfoldOutcome {
   Net net;                           ///< net.method names the route: "tabu", a flow name, or "segmentation"
   bool overlap_free = false;         ///< every piece of `net` is overlap-free
@@ -48,7 +58,8 @@ struct UnfoldOutcome {
   long iterations = 0;
   long accumulated_overlaps = 0;     ///< overlaps resolved in the reverse walk (approximation routes)
   double seconds = 0.0;
-  std::vector<std::string> notes;    ///< what was tried and why it was skipped or failed, for the summary
+  std::vector<std::string> notes;    ///< what was tried and why it was skipped or failed (per piece), for --verbose
+  std::vector<PieceOutcome> pieces;  ///< one per piece of Tabu's net, in its order; empty for a single-flow method
 };
 
 /// Unfolds `mesh` (validated; topo = build_topology of it) by the chosen route.

@@ -5,6 +5,7 @@
 // an explicitly chosen flow found no net (nothing written).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -63,6 +64,44 @@ class ProgressLine {
   std::chrono::steady_clock::time_point t0_;
 };
 
+// How Tabu's pieces were finished, e.g. "40 by Tabu, 3 by ccf2 (1 approximated), 2 segmented into 7": Tabu
+// first, then the other routes in order of first use, so the line is the same for the same run.
+std::string piece_tally(const std::vector<PieceOutcome>& pieces) {
+  struct Count {
+    std::string route;
+    int pieces = 0, approximated = 0, segments = 0;
+  };
+  std::vector<Count> counts = {{"tabu"}};
+  int overlapping = 0;
+  for (const PieceOutcome& p : pieces) {
+    if (!p.overlap_free) {
+      ++overlapping;
+      continue;
+    }
+    auto it = std::find_if(counts.begin(), counts.end(), [&](const Count& c) { return c.route == p.route; });
+    if (it == counts.end()) it = counts.insert(counts.end(), Count{p.route});
+    ++it->pieces;
+    it->approximated += p.approximated;
+    it->segments += p.segments;
+  }
+  std::string out;
+  for (const Count& c : counts) {
+    if (c.pieces == 0) continue;  // Tabu when it finished none
+    if (!out.empty()) out += ", ";
+    out += std::to_string(c.pieces);
+    if (c.route == "segmentation") {
+      out += " segmented";
+      if (c.segments > 0) out += " into " + std::to_string(c.segments);
+    } else {
+      out += " by " + std::string(c.route == "tabu" ? "Tabu" : c.route);
+      if (c.approximated > 0) out += " (" + std::to_string(c.approximated) + " approximated)";
+    }
+  }
+  if (overlapping > 0) out += (out.empty() ? "" : ", ") + std::to_string(overlapping) + " left with overlaps";
+  return out;
+}
+
+// The one line at the end of a run: pieces, how they were made, the worst distance, time.
 void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r) {
   const size_t pieces = r.net.pieces.size();
   std::fprintf(stderr, "flowfold: %s: %d faces, %zu piece%s, %d overlap%s left, route %s", path.c_str(),
@@ -71,7 +110,18 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
   if (r.approximated)
     std::fprintf(stderr, " (approximation: step %d of %d, Hausdorff %.4g of the diagonal)", r.step, r.steps,
                  r.hausdorff);
-  std::fprintf(stderr, ", %ld iterations, %.2f s\n", r.iterations, r.seconds);
+  const bool all_tabu = std::all_of(r.pieces.begin(), r.pieces.end(),
+                                    [](const PieceOutcome& p) { return p.route == "tabu" && p.overlap_free; });
+  if (r.pieces.size() > 1 || !all_tabu) {
+    std::fprintf(stderr, "; Tabu's %zu piece%s: %s", r.pieces.size(), r.pieces.size() == 1 ? "" : "s",
+                 piece_tally(r.pieces).c_str());
+    double worst = -1.0;
+    for (const PieceOutcome& p : r.pieces)
+      if (p.approximated) worst = std::max(worst, p.hausdorff);
+    if (worst >= 0.0 && r.pieces.size() > 1)
+      std::fprintf(stderr, "; worst piece Hausdorff %.4g of its diagonal", worst);
+  }
+  std::fprintf(stderr, "; %ld iterations, %.2f s\n", r.iterations, r.seconds);
 }
 
 std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
@@ -98,9 +148,11 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     const UnfoldOutcome result = unfold_mesh(mesh, topo, options);
     progress.clear();
 
-    if (!global.quiet)
+    // What each route tried on each piece: with --verbose, or when there is no net (the notes say why).
+    const bool no_net = result.net.parent.empty();
+    if (!global.quiet && (global.verbose || no_net))
       for (const std::string& note : result.notes) std::fprintf(stderr, "flowfold: %s: %s\n", args->path.c_str(), note.c_str());
-    if (result.net.parent.empty()) {
+    if (no_net) {
       std::fprintf(stderr, "flowfold: %s: no net found by --method %s; nothing written\n", args->path.c_str(),
                    args->unfold.method.c_str());
       return kExitIncomplete;

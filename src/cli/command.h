@@ -9,7 +9,8 @@ namespace flowfold::cli {
 
 /// Global options every command sees.
 struct GlobalOptions {
-  bool quiet = false;
+  bool quiet = false;    ///< -q: nothing on stderr but errors
+  bool verbose = false;  ///< -v: also what each route tried on each piece (unfold)
 };
 
 /// Adds a subcommand to `app`; the returned callback runs it and returns the process exit code.
