@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // global options (-q) may also come after the subcommand
   GlobalOptions global;
-  app.add_flag("-q,--quiet", global.quiet, "No progress output on stderr");
+  app.add_flag("-q,--quiet", global.quiet, "Nothing on stderr but errors");
   app.add_flag("-v,--verbose", global.verbose, "Also print what each route tried on each piece");
 
   std::map<std::string, std::function<int()>> runners;

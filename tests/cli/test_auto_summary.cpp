@@ -84,7 +84,7 @@ void check_tally(const Summary& s) {
 
 TEST_CASE("auto route on a many-part model: one summary line that agrees with the net; --verbose; --quiet") {
   const fs::path dir = scratch_dir("auto_summary");
-  // Three parts: a spiked tetrahedron Tabu cannot unfold in 2 000 iterations, a cube and an icosahedron it can.
+  // Three parts: a spiked tetrahedron Tabu cannot unfold in 50 iterations, a cube and an icosahedron it can.
   using namespace flowfold;
   Mesh parts = side_by_side(side_by_side(make_spiked_tetrahedron(), make_cube(1.0), Vec3(5, 0, 0)),
                             make_icosphere(0), Vec3(10, 0, 0));
@@ -94,17 +94,20 @@ TEST_CASE("auto route on a many-part model: one summary line that agrees with th
                                             flowfold::test::Stderr::kDiscard).out);
   const int components = static_cast<int>(info["components"].size());
   REQUIRE(components == 3);
-  // Iteration budgets only: the same run on every machine.
-  const std::string budget = " --time-limit 0 --max-iterations 2000 --approx-time-limit 0 --tabs none";
+  // Iteration budgets only: the same run on every machine. The flows are the slow part under the sanitizers,
+  // so the approximation route runs once (with --verbose) and the output rules are checked on --exact.
+  const std::string budget = " --time-limit 0 --max-iterations 50 --approx-time-limit 0 --tabs none";
   const std::string json = (dir / "net.json").string(), pdf = (dir / "out.pdf").string();
 
-  SUBCASE("approximation") {
-    const std::string args = model + " -o " + pdf + " --net-json " + json + budget + " --step-iterations 300";
-    const auto r = stderr_of(args);
-    REQUIRE(r.code == 0);
-    const auto lines = lines_of(r.out);
-    REQUIRE(lines.size() == 1);
-    const Summary s = parse_summary(lines[0], model);
+  SUBCASE("approximation, --verbose: the per-piece lines, then a summary that agrees with the net") {
+    const auto v = stderr_of(model + " -o " + pdf + " --net-json " + json + budget + " --step-iterations 50 --verbose");
+    REQUIRE(v.code == 0);
+    const auto lines = lines_of(v.out);
+    REQUIRE(lines.size() > 2);
+    for (const std::string& l : lines) CHECK(l.rfind("flowfold: " + model + ": ", 0) == 0);
+    CHECK(lines.front().find("tabu: ") != std::string::npos);
+    CHECK(lines[1].find("piece 1 (36 faces): ") != std::string::npos);
+    const Summary s = parse_summary(lines.back(), model);
     const Json net = Json::parse(read_file(json));
     CHECK(s.faces == net["source"]["faces"].get<int>());
     CHECK(s.pieces == static_cast<int>(net["pieces"].size()));
@@ -115,29 +118,13 @@ TEST_CASE("auto route on a many-part model: one summary line that agrees with th
     REQUIRE(net["approximated"] == true);  // the spiked part, by a flow
     CHECK(s.hausdorff == doctest::Approx(net["approximation"]["hausdorff"].get<double>()).epsilon(1e-3));
     CHECK(s.worst_piece);
-    CHECK(s.tally.find("2 by Tabu") == 0);
-    CHECK(s.tally.find("(1 approximated)") != std::string::npos);
-    // The pages hold the pieces (one page is enough for these).
+    CHECK(s.tally.find("2 by Tabu, 1 by " + net["approximation"]["flow"].get<std::string>() + " (1 approximated)") == 0);
     CHECK(run_command("pdfinfo " + pdf + " | grep -q '^Pages:'").code == 0);
-
-    // --verbose: what each route tried on the spiked piece, then the same summary.
-    const auto v = stderr_of(args + " --verbose");
-    REQUIRE(v.code == 0);
-    const auto vlines = lines_of(v.out);
-    REQUIRE(vlines.size() > 2);
-    for (const std::string& l : vlines) CHECK(l.rfind("flowfold: " + model + ": ", 0) == 0);
-    CHECK(vlines.front().find("tabu: ") != std::string::npos);
-    CHECK(vlines[1].find("piece 1 (36 faces): ") != std::string::npos);
-    CHECK(parse_summary(vlines.back(), model).without_seconds == s.without_seconds);
-
-    // --quiet: nothing at all.
-    const auto q = stderr_of(args + " --quiet");
-    CHECK(q.code == 0);
-    CHECK(q.out.empty());
   }
 
-  SUBCASE("--exact: the spiked part is segmented and the tally counts what it became") {
-    const auto r = stderr_of(model + " -o " + pdf + " --net-json " + json + budget + " --exact");
+  SUBCASE("--exact, piped: one summary line whose tally counts what the segmented part became") {
+    const std::string args = model + " -o " + pdf + " --net-json " + json + budget + " --exact";
+    const auto r = stderr_of(args);
     REQUIRE(r.code == 0);
     const auto lines = lines_of(r.out);
     REQUIRE(lines.size() == 1);
@@ -146,9 +133,22 @@ TEST_CASE("auto route on a many-part model: one summary line that agrees with th
     CHECK(s.route == "segmentation");
     CHECK(s.pieces == static_cast<int>(net["pieces"].size()));
     CHECK(s.pieces > components);
+    CHECK(s.overlaps == 0);
     CHECK(s.tabu_pieces == components);
     CHECK(s.tally.find("2 by Tabu, 1 segmented into " + std::to_string(s.pieces - 2)) == 0);
+    CHECK_FALSE(s.worst_piece);
     check_tally(s);
+    // --verbose: what was tried first, then the same summary.
+    const auto v = stderr_of(args + " --verbose");
+    REQUIRE(v.code == 0);
+    const auto vlines = lines_of(v.out);
+    REQUIRE(vlines.size() > 1);
+    CHECK(vlines.front().find("tabu: ") != std::string::npos);
+    CHECK(parse_summary(vlines.back(), model).without_seconds == s.without_seconds);
+    // --quiet: nothing at all.
+    const auto q = stderr_of(args + " --quiet");
+    CHECK(q.code == 0);
+    CHECK(q.out.empty());
   }
   fs::remove_all(dir);
 }
