@@ -69,11 +69,12 @@ bool UnfoldTree::in_subtree(int q, int v) const {
   return false;
 }
 
-void UnfoldTree::reroot(int r) {
+void UnfoldTree::reroot(int r) { reroot_within(r, piece_size(r)); }
+
+void UnfoldTree::reroot_within(int r, int total) {
   order_valid_ = false;
   // Walk r → root, turning each link around: the old parent becomes the child, and its new subtree is
   // everything but the old subtree of the face below it.
-  const int total = piece_size(r);
   int cur = r, new_parent = -1, new_edge = -1, below = 0;
   while (cur >= 0) {
     const int old_parent = parent_[cur];
@@ -184,6 +185,21 @@ void UnfoldTree::commit_split(int k, const std::vector<Corners2>& placed) {
   unlink(v);
   link(v, k);
   add_size_upwards(parent_[v], size_[v]);
+  for (size_t i = 0; i < split_.faces.size(); ++i) corners_[split_.faces[i]] = placed[i];
+}
+
+void UnfoldTree::commit_swap(int x, int kx, const std::vector<Corners2>& placed) {
+  order_valid_ = false;
+  const int v = split_.v, y = topo_.neighbor[x][kx];
+  const bool x_below = in_subtree_of_split(x);
+  const int c = x_below ? x : y, other = x_below ? y : x;
+  const int kc = x_below ? kx : topo_.neighbor_edge[x][kx];
+  const int moved = size_[v];
+  add_size_upwards(parent_[v], -moved);
+  unlink(v);
+  reroot_within(c, moved);
+  link(c, kc);
+  add_size_upwards(other, moved);
   for (size_t i = 0; i < split_.faces.size(); ++i) corners_[split_.faces[i]] = placed[i];
 }
 

@@ -80,6 +80,19 @@ class UnfoldTree {
   /// Commits the relink of the last split's v across its edge k with the corners from place_split.
   void commit_split(int k, const std::vector<Corners2>& placed);
 
+  /// Edge swap: hinge x to y = neighbor[x][kx] (a cut edge now) and cut the last split's v from its parent,
+  /// v on the tree path between x and y (so exactly one of x, y lies in v's subtree). Places the split's side
+  /// where it would be after the swap, in the order of split().faces, with visit as for place_split_until.
+  template <class Visit>
+  bool place_swap_until(int x, int kx, std::vector<Corners2>& out, Visit&& visit) const {
+    const int y = topo_.neighbor[x][kx];
+    if (in_side(x)) return place_side_from(x, kx, corners_[y], out, visit);  // x's side hinges on y, which stays
+    return place_side_from(y, topo_.neighbor_edge[x][kx], corners_[x], out, visit);
+  }
+  /// Commits that swap with the corners from place_swap_until: the one of x, y below v becomes the root of
+  /// v's old subtree (the links on its path to v turn round) and hangs on the other. O(|side| + depth).
+  void commit_swap(int x, int kx, const std::vector<Corners2>& placed);
+
   /// Relinks v (with its subtree) onto its neighbour across edge k and re-places the subtree only.
   /// Returns the moved faces. O(subtree). \pre as for place_split.
   std::vector<int> reattach(int v, int k);
@@ -96,6 +109,8 @@ class UnfoldTree {
   template <class Visit>
   bool place_side_from(int start, int start_edge, const Corners2& anchor, std::vector<Corners2>& out,
                        Visit&& visit) const;
+  // Makes r the root of its tree of `total` faces (reroot without the piece size, for a detached subtree).
+  void reroot_within(int r, int total);
   void unlink(int v);
   void link(int v, int k);
   // Appends the preorder of f's subtree to split_, skipping the subtree of `skip` (-1: none).

@@ -9,24 +9,13 @@
 #include "unfold/overlap_index.h"
 #include "unfold/tabu.h"
 #include "unfold/unfold_tree.h"
+#include "support/tree_moves.h"
 
 using namespace flowfold;
+using flowfold::test::random_move;
+using flowfold::test::random_swap;
 
 namespace {
-
-// Random legal move of `tree`: face v (not the root) onto a neighbour q outside its subtree, across a cut edge.
-bool random_move(const UnfoldTree& tree, const Topology& topo, Rng& rng, int& v, int& k) {
-  const int n = tree.num_faces();
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    v = static_cast<int>(rng.below(n));
-    if (tree.parent(v) < 0) continue;
-    k = static_cast<int>(rng.below(3));
-    const int q = topo.neighbor[v][k];
-    if (q < 0 || tree.is_hinge(v, k) || tree.in_subtree(q, v)) continue;
-    return true;
-  }
-  return false;
-}
 
 void random_moves_match_brute_force(const Mesh& mesh, int moves, std::uint64_t seed, bool expect_overlaps = true) {
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
@@ -46,9 +35,16 @@ void random_moves_match_brute_force(const Mesh& mesh, int moves, std::uint64_t s
       tree.reroot(r);
       if (rng.below(2)) tree.build_order(r);
     }
-    int v, k;
-    if (!random_move(tree, topo, rng, v, k)) continue;
-    if (rng.below(2)) {  // the smaller side moves
+    int v, k, x;
+    if (rng.below(3) == 0) {  // an edge swap: x hinges on its neighbour across k, v is cut from its parent
+      if (!random_swap(tree, topo, rng, x, k, v)) continue;
+      const std::vector<int> faces = tree.split(v).faces;
+      tree.place_swap_until(x, k, placed, [](int, const Corners2&) { return true; });
+      index.update(faces, placed);
+      tree.commit_swap(x, k, placed);
+    } else if (!random_move(tree, topo, rng, v, k)) {
+      continue;
+    } else if (rng.below(2)) {  // the smaller side moves
       const auto& side = tree.split(v);
       tree.place_split(k, placed);
       const std::vector<int> faces = side.faces;

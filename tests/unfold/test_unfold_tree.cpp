@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <string>
 #include <vector>
 
 #include "core/random.h"
@@ -8,7 +9,9 @@
 #include "mesh/topology.h"
 #include "unfold/hard_meshes.h"
 #include "unfold/initial_tree.h"
+#include "unfold/net_check.h"
 #include "unfold/unfold_tree.h"
+#include "support/tree_moves.h"
 
 using namespace flowfold;
 
@@ -31,7 +34,7 @@ void fresh_sizes(const std::vector<int>& parent, std::vector<int>& size, std::ve
 
 }  // namespace
 
-TEST_CASE("subtree sizes and splits kept under reroots and moves equal a fresh computation") {
+TEST_CASE("subtree sizes and splits kept under reroots, moves and edge swaps equal a fresh computation") {
   // Two pieces: a torus and a spiky sphere side by side.
   const Mesh mesh = side_by_side(make_torus(2.0, 0.6, 12, 6), make_spiky_sphere(2, 0.4, 1.5, 9), Vec3(6, 0, 0));
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
@@ -39,14 +42,22 @@ TEST_CASE("subtree sizes and splits kept under reroots and moves equal a fresh c
   Rng rng(11);
   UnfoldTree tree(mesh, topo, steepest_edge_tree(mesh, topo, random_direction(rng)));
   std::vector<int> size, root_of;
-  int moves = 0;
+  int moves = 0, swaps = 0;
   for (int step = 0; step < 900; ++step) {
     if (rng.below(3) == 0) tree.reroot(static_cast<int>(rng.below(n)));
     // A random legal move: v onto a neighbour outside its subtree.
     const int v = static_cast<int>(rng.below(n));
     const int k = static_cast<int>(rng.below(3));
     const int q = topo.neighbor[v][k];
-    if (tree.parent(v) >= 0 && q >= 0 && !tree.is_hinge(v, k) && !tree.in_subtree(q, v)) {
+    int x, kx, cut;
+    if (rng.below(3) == 0 && test::random_swap(tree, topo, rng, x, kx, cut)) {
+      std::vector<Corners2> placed;
+      tree.split(cut);
+      tree.place_swap_until(x, kx, placed, [](int, const Corners2&) { return true; });
+      tree.commit_swap(x, kx, placed);
+      REQUIRE(tree.is_hinge(x, kx));
+      ++swaps;
+    } else if (tree.parent(v) >= 0 && q >= 0 && !tree.is_hinge(v, k) && !tree.in_subtree(q, v)) {
       std::vector<Corners2> placed;
       tree.split(v);
       tree.place_split(k, placed);
@@ -54,6 +65,12 @@ TEST_CASE("subtree sizes and splits kept under reroots and moves equal a fresh c
       ++moves;
     }
     if (step % 20 != 0) continue;
+    // Still a spanning forest of dual edges, placed isometrically, hinged exactly and never mirrored.
+    NetCheckOptions no_count;
+    no_count.count_overlaps = false;
+    const NetCheck check = check_net(mesh, topo, tree.to_net(mesh), no_count);
+    INFO((check.problems.empty() ? std::string() : check.problems.front()));
+    REQUIRE(check.ok);
     fresh_sizes(tree.parents(), size, root_of);
     std::vector<int> piece_count(n, 0);
     for (int f = 0; f < n; ++f) ++piece_count[root_of[f]];
@@ -84,5 +101,6 @@ TEST_CASE("subtree sizes and splits kept under reroots and moves equal a fresh c
       REQUIRE(ordered.faces == lazy.faces);
     }
   }
-  CHECK(moves > 250);  // about a third of the random picks are legal moves
+  CHECK(moves > 150);  // about a third of the random picks are legal moves
+  CHECK(swaps > 150);
 }
