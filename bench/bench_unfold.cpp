@@ -70,6 +70,14 @@ void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant.rfind("fast-w", 0) == 0) opt.worsen_limit = std::atoi(variant.c_str() + 6);  // fast-w20
   if (variant.rfind("fast-s", 0) == 0 && variant != "fast-nostall") opt.stall_factor = std::atol(variant.c_str() + 6);  // fast-s200
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.skip_hopeless = false;
+  if (variant.rfind("fast-t", 0) == 0) opt.start_trials = std::atoi(variant.c_str() + 6);  // fast-t8
+  if (variant == "fast-steepest") opt.start = StartTree::kSteepestEdge;
+  if (variant.rfind("fast-swap", 0) == 0) {  // fast-swap, fast-swap-D (depth), fast-swapp-D (cuts on the climb only)
+    opt.swap_moves = true;
+    opt.swap_on_path = variant.rfind("fast-swapp", 0) == 0;
+    const size_t at = opt.swap_on_path ? 11 : 10;
+    if (variant.size() > at) opt.swap_depth = std::atoi(variant.c_str() + at);
+  }
 }
 
 double median(std::vector<double> v) {
@@ -166,8 +174,8 @@ int main(int argc, char** argv) {
             };
           const TabuResult r = tabu_unfold(mesh, topo, opt);
           if (progress)
-            std::fprintf(stderr, "  seed %d: %ld iterations, %ld worsening moves adding %ld overlaps (most %d), %d left\n",
-                         seed, r.iterations, r.worsening_moves, r.worsening_added, r.worst_move, r.overlaps);
+            std::fprintf(stderr, "  seed %d: %ld iterations, %ld worsening moves adding %ld overlaps (most %d), %ld swaps, %.1f s, %d left\n",
+                         seed, r.iterations, r.worsening_moves, r.worsening_added, r.worst_move, r.swaps, r.seconds, r.overlaps);
           const NetCheck check = check_net(mesh, topo, r.net);
           initial.push_back(r.initial_overlaps);
           stalled += r.stalled;

@@ -66,12 +66,15 @@ class Solver {
     all_faces_.resize(mesh.num_faces());
     for (int f = 0; f < mesh.num_faces(); ++f) all_faces_[f] = f;
     if (!(cell_ > 0.0) || !std::isfinite(cell_)) cell_ = 1.0;
-    if (opt_.fan_moves) {
+    if (opt_.fan_moves || opt_.swap_moves) {
       vertex_faces_.resize(mesh.num_vertices());
       for (int f = 0; f < mesh.num_faces(); ++f)
         for (int k = 0; k < 3; ++k) vertex_faces_[mesh.faces[f][k]].push_back(f);
     }
     on_path_.assign(mesh.num_faces(), 0);
+    anc_.assign(mesh.num_faces(), 0);
+    first_stamp_.assign(mesh.num_faces(), 0);
+    first_pos_.assign(mesh.num_faces(), 0);
     clear_after_ = opt_.clear_after > 0 ? opt_.clear_after : 10 * static_cast<long>(tabu_length(topo));
   }
 
@@ -145,6 +148,7 @@ class Solver {
     result.iterations = iterations;
     result.faces_placed = faces_placed_;
     result.worsening_moves = worsening_moves_;
+    result.swaps = swaps_made_;
     result.worsening_added = worsening_added_;
     result.worst_move = worst_move_;
     result.seconds = seconds_since_start(Clock::now());
@@ -236,7 +240,9 @@ class Solver {
     const auto& comp = comp_faces_[component_[f]];
     // Reroot at a random face other than f, so f can move.
     int r = -1;
-    if (opt_.root_at_partner && (opt_.partner_percent >= 100 || rng_.below(100) < static_cast<std::uint64_t>(opt_.partner_percent))) {
+    const bool at_partner = opt_.root_at_partner &&
+        (opt_.partner_percent >= 100 || rng_.below(100) < static_cast<std::uint64_t>(opt_.partner_percent));
+    if (at_partner) {
       const auto& partners = index_->partners(f);  // never f itself, always in f's piece
       r = partners[rng_.below(partners.size())];
     } else {
@@ -246,118 +252,249 @@ class Solver {
     tree_->reroot(r);
     if (opt_.rebuild_order) tree_->build_order(r);
 
-    int best_delta = INT_MAX, best_v = -1, best_k = -1;
+    collect_candidates(f, r, at_partner);
+    split_v_ = -1;  // the tree was rerooted
+    Move best;
     int blocked = 0;
-    int climbed = 0;
+    for (const Candidate& cand : candidates_) {
+      if (cand.x >= 0 ? try_swap(cand, best) : try_node(cand, best, blocked)) break;  // the first move that lowers the count
+    }
+    if (best.v < 0) {
+      if (blocked > 0) tabu_.clear();  // every move was tabu
+      return piece;
+    }
+    if (opt_.worsen_limit > 0 && best.delta > opt_.worsen_limit) return piece;
+    if (best.delta > 0) {
+      save_if_best();  // about to leave a local minimum
+      ++worsening_moves_;
+      worsening_added_ += best.delta;
+      worst_move_ = std::max(worst_move_, best.delta);
+    }
+    make_move(best, piece);
+    return piece;
+  }
+
+  struct Move {
+    int delta = INT_MAX;  // change of the overlap count
+    int v = -1;           // the face cut from its parent
+    int k = -1;           // the new hinge: edge k of v, or of x for a swap
+    int x = -1;           // -1: v moves onto its neighbour across k; else the swap x–neighbor[x][k]
+  };
+
+  struct Candidate {
+    int v;          // the face a move cuts from its parent
+    int x = -1;     // >= 0: an edge swap hinging x across its edge k
+    int k = -1;
+    bool off_path = false;  // a fan face or a swap: improving moves only
+  };
+
+  // Splits at v (unless the last split was at v: the candidates of one face come one after the other) and
+  // returns the overlaps across that cut.
+  int split_and_cross(int v) {
+    if (v != split_v_) {
+      const auto& side = tree_->split(v);
+      split_v_ = v;
+      split_cross_ = index_->cross_count(side.faces, [&](int g) { return tree_->in_side(g); });
+    }
+    return split_cross_;
+  }
+
+  // Edge swap `cand` (improving only): becomes `best` when it lowers the count by more. Returns whether it did.
+  bool try_swap(const Candidate& cand, Move& best) {
     auto in_side = [&](int g) { return tree_->in_side(g); };
-    path_.clear();
+    const int old_cross = split_and_cross(cand.v);
+    const int bound = std::min(best.delta, 0);
+    if (static_cast<long>(old_cross) + bound <= 0) return false;  // it cannot win
+    const long stop_above = static_cast<long>(old_cross) + bound - 1;
+    long count = 0;
+    tree_->place_swap_until(cand.x, cand.k, placed_, [&](int g, const Corners2& c) {
+      ++faces_placed_;
+      count += index_->count_one(g, c, in_side);
+      return count <= stop_above;
+    });
+    if (count > stop_above) return false;
+    best = {static_cast<int>(count) - old_cross, cand.v, cand.k, cand.x};
+    return true;
+  }
+
+  // The moves of face cand.v onto its other neighbours: the best of them becomes `best` if it beats it
+  // (improving only for a fan face). Counts the tabu ones in `blocked`. Returns whether best now lowers the count.
+  bool try_node(const Candidate& cand, Move& best, int& blocked) {
+    const int v = cand.v;
+    auto in_side = [&](int g) { return tree_->in_side(g); };
+    // Cut edges first (O(1) each): a split costs the smaller side, so only split where a move may exist;
+    // the split's marks then tell which neighbours lie in v's subtree.
+    int open[3], no = 0;
+    for (int k = 0; k < 3; ++k)
+      if (topo_.neighbor[v][k] >= 0 && !tree_->is_hinge(v, k)) open[no++] = k;
+    if (no == 0) return false;
+    const int old_cross = split_and_cross(v);
+    int edges[3], ne = 0;
+    for (int i = 0; i < no; ++i) {
+      const int k = open[i], q = topo_.neighbor[v][k];
+      if (tree_->in_subtree_of_split(q)) continue;
+      if (tabu_.contains(v, q)) {
+        ++blocked;
+        continue;
+      }
+      edges[ne++] = k;
+    }
+    if (ne == 0) return false;
+    // Fan faces (off the path) only offer improving moves; the least bad move stays one of the path's.
+    auto to_beat = [&] { return cand.off_path ? std::min(best.delta, 0) : best.delta; };  // best changes below
+    // delta >= -old_cross: with old_cross + to_beat() <= 0 no move at v is better than the best one.
+    if (opt_.skip_hopeless && to_beat() != INT_MAX && static_cast<long>(old_cross) + to_beat() <= 0) return false;
+    for (int i = 0; i < ne; ++i) {
+      const int k = edges[i];
+      const int bound = to_beat();
+      // Place and count face by face, outward from the new hinge: stop as soon as the move cannot beat the
+      // best one, before placing the rest of the side.
+      const long stop_above = bound == INT_MAX ? LONG_MAX : static_cast<long>(old_cross) + bound - 1;
+      long count = 0;
+      tree_->place_split_until(k, placed_, [&](int g, const Corners2& c) {
+        ++faces_placed_;
+        count += index_->count_one(g, c, in_side);
+        return count <= stop_above;
+      });
+      const int delta = count > stop_above ? INT_MAX : static_cast<int>(count) - old_cross;
+      if (delta < best.delta) best = {delta, v, k, -1};
+    }
+    return best.delta < 0;
+  }
+
+  void make_move(const Move& m, int piece) {
+    split_v_ = -1;  // the tree changes
+    const int old_parent = tree_->parent(m.v);
+    const auto& side = tree_->split(m.v);
+    if (m.x >= 0)
+      tree_->place_swap_until(m.x, m.k, placed_, [](int, const Corners2&) { return true; });
+    else
+      tree_->place_split(m.k, placed_);
+    const int before = index_->total();
+    index_->update(side.faces, placed_);
+    if (m.x >= 0) {
+      tree_->commit_swap(m.x, m.k, placed_);
+      ++swaps_made_;
+    } else {
+      tree_->commit_split(m.k, placed_);
+    }
+    tabu_.push(m.v, old_parent);
+    // Only this piece's faces moved, so the change of the total is this piece's change.
+    note_piece_change(piece, index_->total() - before);
+  }
+
+  // The nodes to try this iteration: the climb from f (to the root r, or climb_limit nodes), the faces around
+  // the corners f shares with r (fan_moves), the edge swaps there (swap_moves); cheapest sides first with
+  // cheap_first (ties keep that order).
+  void collect_candidates(int f, int r, bool at_partner) {
+    candidates_.clear();
     if (path_stamp_ >= UINT_MAX - 2) {  // after 2^31 iterations: start the marks afresh
       std::fill(on_path_.begin(), on_path_.end(), 0u);
       path_stamp_ = 0;
     }
     path_stamp_ += 2;
+    int climbed = 0;
     for (int v = f; tree_->parent(v) >= 0; v = tree_->parent(v)) {
       if (opt_.climb_limit > 0 && climbed >= opt_.climb_limit) break;
       ++climbed;
-      path_.push_back(v);
+      candidates_.push_back({v});
       on_path_[v] = path_stamp_;
     }
-    if (opt_.fan_moves && opt_.root_at_partner) {
+    if (at_partner && (opt_.fan_moves || opt_.swap_moves)) {
       // The faces around the corners f shares with its partner r: most overlaps are local to such a vertex
       // (docs/benchmarks.md), and re-hinging there can undo them without being on the path from f to r.
       for (int a = 0; a < 3; ++a) {
-        const int vert = mesh_.faces[f][a];
+        const int w = mesh_.faces[f][a];
         bool shared = false;
-        for (int b = 0; b < 3; ++b) shared |= mesh_.faces[r][b] == vert;
+        for (int b = 0; b < 3; ++b) shared |= mesh_.faces[r][b] == w;
         if (!shared) continue;
-        for (int x : vertex_faces_[vert])
-          if (on_path_[x] < path_stamp_ && tree_->parent(x) >= 0) {  // not on the path nor added yet
-            on_path_[x] = path_stamp_ + 1;
-            path_.push_back(x);
-          }
+        if (opt_.fan_moves)
+          for (int x : vertex_faces_[w])
+            if (on_path_[x] < path_stamp_ && tree_->parent(x) >= 0) {  // not on the path nor added yet
+              on_path_[x] = path_stamp_ + 1;
+              candidates_.push_back({x, -1, -1, true});
+            }
+        if (opt_.swap_moves) collect_swaps_at(w);
       }
     }
-    if (opt_.cheap_first) {
-      // (side size, position on the path): deterministic, ties keep the paper's bottom-up order.
-      keyed_.clear();
-      for (size_t i = 0; i < path_.size(); ++i)
-        keyed_.push_back({static_cast<long>(tree_->split_size(path_[i])) * static_cast<long>(path_.size()) +
-                              static_cast<long>(i),
-                          path_[i]});
-      std::sort(keyed_.begin(), keyed_.end());
-      for (size_t i = 0; i < path_.size(); ++i) path_[i] = keyed_[i].second;
-    }
-    for (int v : path_) {
-      // Cut edges first (O(1) each): a split costs the smaller side, so only split where a move may exist;
-      // the split's marks then tell which neighbours lie in v's subtree.
-      int open[3], no = 0;
-      for (int k = 0; k < 3; ++k)
-        if (topo_.neighbor[v][k] >= 0 && !tree_->is_hinge(v, k)) open[no++] = k;
-      if (no == 0) continue;
-      const auto& side = tree_->split(v);
-      int cand[3], nc = 0;
-      for (int i = 0; i < no; ++i) {
-        const int k = open[i], q = topo_.neighbor[v][k];
-        if (tree_->in_subtree_of_split(q)) continue;
-        if (tabu_.contains(v, q)) {
-          ++blocked;
-          continue;
-        }
-        cand[nc++] = k;
+    if (!opt_.cheap_first) return;
+    // (side size, first position of the same face, position): deterministic, ties keep the order above, and
+    // the candidates of one face stay together so they share its split.
+    keyed_.clear();
+    const int m = static_cast<int>(candidates_.size());
+    for (int i = 0; i < m; ++i) {
+      const int v = candidates_[i].v;
+      if (first_stamp_[v] != path_stamp_) {
+        first_stamp_[v] = path_stamp_;
+        first_pos_[v] = i;
       }
-      if (nc == 0) continue;
-      const int old_cross = index_->cross_count(side.faces, in_side);
-      // Fan faces (off the path) only offer improving moves; the least bad move stays one of the path's.
-      const bool off_path = on_path_[v] == path_stamp_ + 1;
-      auto to_beat = [&] { return off_path ? std::min(best_delta, 0) : best_delta; };  // best_delta changes below
-      // delta >= -old_cross: with old_cross + to_beat() <= 0 no move at v is better than the best one.
-      if (opt_.skip_hopeless && to_beat() != INT_MAX && static_cast<long>(old_cross) + to_beat() <= 0) continue;
-      for (int ci = 0; ci < nc; ++ci) {
-        const int k = cand[ci];
-        const int bound = to_beat();
-        // Place and count face by face, outward from the new hinge: stop as soon as the move cannot beat the
-        // best one, before placing the rest of the side.
-        const long stop_above = bound == INT_MAX ? LONG_MAX : static_cast<long>(old_cross) + bound - 1;
-        long count = 0;
-        tree_->place_split_until(k, placed_, [&](int g, const Corners2& c) {
-          ++faces_placed_;
-          count += index_->count_one(g, c, in_side);
-          return count <= stop_above;
-        });
-        const int delta = count > stop_above ? INT_MAX : static_cast<int>(count) - old_cross;
-        if (delta < best_delta) {
-          best_delta = delta;
-          best_v = v;
-          best_k = k;
+      keyed_.push_back({tree_->split_size(v), first_pos_[v], i});
+    }
+    std::sort(keyed_.begin(), keyed_.end());
+    sorted_.clear();
+    for (const auto& key : keyed_) sorted_.push_back(candidates_[key[2]]);
+    candidates_.swap(sorted_);
+  }
+
+  // Edge swaps at vertex w: each cut edge x–y around w (not tabu) made a hinge, with one tree edge cut on the
+  // cycle that closes, among the swap_depth nearest to x and to y (x and y themselves are fan moves).
+  void collect_swaps_at(int w) {
+    for (int x : vertex_faces_[w])
+      for (int k = 0; k < 3; ++k) {
+        const int y = topo_.neighbor[x][k];
+        if (y < 0 || tree_->is_hinge(x, k)) continue;
+        if (mesh_.faces[x][k] != w && mesh_.faces[x][(k + 1) % 3] != w) continue;  // edge k does not end at w
+        if (y < x && std::find(vertex_faces_[w].begin(), vertex_faces_[w].end(), y) != vertex_faces_[w].end())
+          continue;  // the same edge seen from y
+        if (tabu_.contains(x, y) || tabu_.contains(y, x)) continue;
+        const int lca = lowest_common_ancestor(x, y);
+        if (lca < 0) continue;
+        for (int end : {x, y}) {
+          if (end == lca) continue;  // the cycle comes down to it from the other end only
+          int taken = 0;
+          for (int a = tree_->parent(end); a >= 0 && a != lca && taken < opt_.swap_depth; a = tree_->parent(a), ++taken)
+            if (!opt_.swap_on_path || on_path_[a] == path_stamp_) candidates_.push_back({a, x, k, true});
         }
       }
-      if (best_delta < 0) break;  // the first move that lowers the count
+  }
+
+  // The lowest common ancestor of x and y, by walking up from both in turn (O(their distance to it));
+  // -1 when the walks exceed a bound without meeting (the swap is then not tried).
+  int lowest_common_ancestor(int x, int y) {
+    if (anc_stamp_ >= UINT_MAX - 2) {
+      std::fill(anc_.begin(), anc_.end(), 0u);
+      anc_stamp_ = 0;
     }
-    if (best_v < 0) {
-      if (blocked > 0) tabu_.clear();  // every move was tabu
-      return piece;
+    anc_stamp_ += 2;
+    const unsigned mark_x = anc_stamp_, mark_y = anc_stamp_ + 1;
+    anc_[x] = mark_x;
+    if (anc_[y] == mark_x) return y;
+    anc_[y] = mark_y;
+    constexpr int kMaxSteps = 1 << 16;
+    for (int step = 0; step < kMaxSteps; ++step) {
+      const int px = tree_->parent(x), py = tree_->parent(y);
+      if (px < 0 && py < 0) return -1;
+      if (px >= 0) {
+        x = px;
+        if (anc_[x] == mark_y) return x;
+        anc_[x] = mark_x;
+      }
+      if (py >= 0) {
+        y = py;
+        if (anc_[y] == mark_x) return y;
+        anc_[y] = mark_y;
+      }
     }
-    if (opt_.worsen_limit > 0 && best_delta > opt_.worsen_limit) return piece;
-    if (best_delta > 0) {
-      save_if_best();  // about to leave a local minimum
-      ++worsening_moves_;
-      worsening_added_ += best_delta;
-      worst_move_ = std::max(worst_move_, best_delta);
-    }
-    const int old_parent = tree_->parent(best_v);
-    const auto& side = tree_->split(best_v);
-    tree_->place_split(best_k, placed_);
-    const int before = index_->total();
-    index_->update(side.faces, placed_);
-    tree_->commit_split(best_k, placed_);
-    tabu_.push(best_v, old_parent);
-    // Only this piece's faces moved, so the change of the total is this piece's change.
+    return -1;
+  }
+
+  // Keeps the per-piece count and the faces of overlapping pieces up to date after a move in `piece`.
+  void note_piece_change(int piece, int change) {
     const int was = piece_count_[piece];
-    piece_count_[piece] += index_->total() - before;
+    piece_count_[piece] += change;
     const long n = static_cast<long>(comp_faces_[piece].size());
     if (was > 0 && piece_count_[piece] == 0) overlapping_piece_faces_ -= n;
     if (was == 0 && piece_count_[piece] > 0) overlapping_piece_faces_ += n;
-    return piece;
   }
 
   const Mesh& mesh_;
@@ -373,11 +510,17 @@ class Solver {
   std::unique_ptr<UnfoldTree> tree_;
   std::unique_ptr<OverlapIndex> index_;
   std::vector<Corners2> placed_;
-  std::vector<int> path_;
   std::vector<std::vector<int>> vertex_faces_;  // faces per vertex (fan_moves)
   std::vector<unsigned> on_path_;               // path_stamp_: on the climb; path_stamp_ + 1: a fan face added
   unsigned path_stamp_ = 0;
-  std::vector<std::pair<long, int>> keyed_;
+  std::vector<std::array<int, 3>> keyed_;      // cheap_first's sort keys
+  std::vector<unsigned> first_stamp_;           // path_stamp_: first_pos_ holds the face's first candidate
+  std::vector<int> first_pos_;
+  int split_v_ = -1, split_cross_ = 0;          // the last split's face and its overlaps across (split_and_cross)
+  std::vector<Candidate> candidates_, sorted_;
+  std::vector<unsigned> anc_;                   // anc_stamp_ / + 1: passed by the walk up from x / y
+  unsigned anc_stamp_ = 0;
+  long swaps_made_ = 0;
   Clock::time_point start_;
   int best_total_ = INT_MAX;
   long faces_placed_ = 0;

@@ -52,6 +52,17 @@ struct TabuOptions {
   /// climb's path), for improving moves only; the least bad move, when none improves, stays one of the path's
   /// (milder escapes made the search stagnate at 20 000 faces, docs/benchmarks.md).
   bool fan_moves = false;
+  /// With root_at_partner: edge swaps at the vertices f shares with its partner, for improving moves only.
+  /// Each cut edge x–y there becomes a hinge, and a tree edge on the cycle that closes is cut instead: one of
+  /// the swap_depth nearest to x and to y on the tree path between them (cutting x's or y's own parent link
+  /// is a fan move). Tried among the climb's and fan's moves, in the same cheapest-side-first order.
+  /// Off by default: it cuts the iterations 1.2-3x at every size, but each costs more; faster up to ~5 000 faces
+  /// per piece, slower at 10 000 (docs/benchmarks.md, "Edge swaps").
+  bool swap_moves = false;
+  int swap_depth = 64;
+  /// Only swaps whose cut lies on the climb from f, so it separates f from its partner as every climb move
+  /// does (false: any cut within swap_depth; measured worse).
+  bool swap_on_path = true;
   /// With root_at_partner: the share of iterations (percent) that reroot at a partner; the others reroot
   /// at a random face of the piece, as the paper does.
   int partner_percent = 100;
@@ -82,6 +93,7 @@ struct TabuResult {
   int initial_overlaps = 0;      ///< of the start tree that was used
   long faces_placed = 0;         ///< faces placed while evaluating candidate moves (the main cost; exact)
   long worsening_moves = 0;      ///< moves made that added overlaps (no improving move was found)
+  long swaps = 0;                ///< edge swaps made (swap_moves)
   long worsening_added = 0;      ///< overlaps those moves added, in total
   int worst_move = 0;            ///< most overlaps one move added
   bool stalled = false;          ///< stopped by the stall rule (not by success or the budget)

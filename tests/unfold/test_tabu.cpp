@@ -111,13 +111,25 @@ TEST_CASE("the stall rule never fires on a piece that is being solved, and off m
   }
 }
 
+namespace {
+
+// 0: the paper's Tabu, 1: the CLI's (fast_tabu_options), 2: the CLI's with edge swaps.
+TabuOptions variant_options(int variant) {
+  if (variant == 0) return TabuOptions{};
+  TabuOptions opt = fast_tabu_options();
+  opt.swap_moves = variant == 2;
+  return opt;
+}
+
+}  // namespace
+
 TEST_CASE("every Tabu net is valid, and overlap-free is confirmed by brute force") {
   int solved = 0, runs = 0;
   for (const auto& [name, mesh] : test_meshes()) {
     const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-    for (int variant = 0; variant < 2; ++variant)
+    for (int variant = 0; variant < 3; ++variant)
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-        TabuOptions opt = variant ? fast_tabu_options() : TabuOptions{};
+        TabuOptions opt = variant_options(variant);
         opt.seed = seed;
         opt.time_limit = 0;
         opt.max_iterations = 3000;
@@ -141,8 +153,8 @@ TEST_CASE("every Tabu net is valid, and overlap-free is confirmed by brute force
 TEST_CASE("Tabu is deterministic for a seed and an iteration budget") {
   const Mesh mesh = make_spiky_sphere(3, 0.3, 1.0, 7);
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-  for (int variant = 0; variant < 2; ++variant) {
-    TabuOptions opt = variant ? fast_tabu_options() : TabuOptions{};
+  for (int variant = 0; variant < 3; ++variant) {
+    TabuOptions opt = variant_options(variant);
     opt.seed = 42;
     opt.time_limit = 0;
     opt.max_iterations = 200;
