@@ -444,8 +444,7 @@ class Solver {
         const int y = topo_.neighbor[x][k];
         if (y < 0 || tree_->is_hinge(x, k)) continue;
         if (mesh_.faces[x][k] != w && mesh_.faces[x][(k + 1) % 3] != w) continue;  // edge k does not end at w
-        if (y < x && std::find(vertex_faces_[w].begin(), vertex_faces_[w].end(), y) != vertex_faces_[w].end())
-          continue;  // the same edge seen from y
+        if (y < x) continue;  // y has the edge's corner w too: the edge is taken when x is the smaller face
         if (tabu_.contains(x, y) || tabu_.contains(y, x)) continue;
         const int lca = lowest_common_ancestor(x, y);
         if (lca < 0) continue;
