@@ -256,7 +256,8 @@ class Solver {
     split_v_ = -1;  // the tree was rerooted
     Move best;
     int blocked = 0;
-    for (const Candidate& cand : candidates_) {
+    for (size_t i = 0; i < candidates_.size(); ++i) {
+      const Candidate& cand = candidates_[opt_.cheap_first ? keyed_[i][2] : static_cast<int>(i)];
       if (cand.x >= 0 ? try_swap(cand, best) : try_node(cand, best, blocked)) break;  // the first move that lowers the count
     }
     if (best.v < 0) {
@@ -288,21 +289,25 @@ class Solver {
     bool off_path = false;  // a fan face or a swap: improving moves only
   };
 
-  // Splits at v (unless the last split was at v: the candidates of one face come one after the other) and
-  // returns the overlaps across that cut.
-  int split_and_cross(int v) {
-    if (v != split_v_) {
-      const auto& side = tree_->split(v);
-      split_v_ = v;
-      split_cross_ = index_->cross_count(side.faces, [&](int g) { return tree_->in_side(g); });
-    }
+  // Splits at v, unless the last split was at v (the candidates of one face come one after the other).
+  void split_at(int v) {
+    if (v == split_v_) return;
+    tree_->split(v);
+    split_v_ = v;
+    split_cross_ = -1;
+  }
+  // The overlaps across the last split's cut (counted once per split, and only when asked for).
+  int cross_of_split() {
+    if (split_cross_ < 0)
+      split_cross_ = index_->cross_count(tree_->last_split().faces, [&](int g) { return tree_->in_side(g); });
     return split_cross_;
   }
 
   // Edge swap `cand` (improving only): becomes `best` when it lowers the count by more. Returns whether it did.
   bool try_swap(const Candidate& cand, Move& best) {
     auto in_side = [&](int g) { return tree_->in_side(g); };
-    const int old_cross = split_and_cross(cand.v);
+    split_at(cand.v);
+    const int old_cross = cross_of_split();
     const int bound = std::min(best.delta, 0);
     if (static_cast<long>(old_cross) + bound <= 0) return false;  // it cannot win
     const long stop_above = static_cast<long>(old_cross) + bound - 1;
@@ -328,7 +333,7 @@ class Solver {
     for (int k = 0; k < 3; ++k)
       if (topo_.neighbor[v][k] >= 0 && !tree_->is_hinge(v, k)) open[no++] = k;
     if (no == 0) return false;
-    const int old_cross = split_and_cross(v);
+    split_at(v);
     int edges[3], ne = 0;
     for (int i = 0; i < no; ++i) {
       const int k = open[i], q = topo_.neighbor[v][k];
@@ -340,6 +345,7 @@ class Solver {
       edges[ne++] = k;
     }
     if (ne == 0) return false;
+    const int old_cross = cross_of_split();
     // Fan faces (off the path) only offer improving moves; the least bad move stays one of the path's.
     auto to_beat = [&] { return cand.off_path ? std::min(best.delta, 0) : best.delta; };  // best changes below
     // delta >= -old_cross: with old_cross + to_beat() <= 0 no move at v is better than the best one.
@@ -418,22 +424,23 @@ class Solver {
       }
     }
     if (!opt_.cheap_first) return;
-    // (side size, first position of the same face, position): deterministic, ties keep the order above, and
-    // the candidates of one face stay together so they share its split.
+    // keyed_: (side size, first position of the same face, position), sorted: deterministic, ties keep the
+    // order above, and the candidates of one face stay together so they share its split.
     keyed_.clear();
     const int m = static_cast<int>(candidates_.size());
     for (int i = 0; i < m; ++i) {
       const int v = candidates_[i].v;
-      if (first_stamp_[v] != path_stamp_) {
-        first_stamp_[v] = path_stamp_;
-        first_pos_[v] = i;
+      int first = i;  // without swaps every face is listed once
+      if (opt_.swap_moves) {
+        if (first_stamp_[v] != path_stamp_) {
+          first_stamp_[v] = path_stamp_;
+          first_pos_[v] = i;
+        }
+        first = first_pos_[v];
       }
-      keyed_.push_back({tree_->split_size(v), first_pos_[v], i});
+      keyed_.push_back({tree_->split_size(v), first, i});
     }
     std::sort(keyed_.begin(), keyed_.end());
-    sorted_.clear();
-    for (const auto& key : keyed_) sorted_.push_back(candidates_[key[2]]);
-    candidates_.swap(sorted_);
   }
 
   // Edge swaps at vertex w: each cut edge x–y around w (not tabu) made a hinge, with one tree edge cut on the
@@ -516,7 +523,7 @@ class Solver {
   std::vector<unsigned> first_stamp_;           // path_stamp_: first_pos_ holds the face's first candidate
   std::vector<int> first_pos_;
   int split_v_ = -1, split_cross_ = 0;          // the last split's face and its overlaps across (split_and_cross)
-  std::vector<Candidate> candidates_, sorted_;
+  std::vector<Candidate> candidates_;           // in the order collected; keyed_[i][2] is the i-th to try
   std::vector<unsigned> anc_;                   // anc_stamp_ / + 1: passed by the walk up from x / y
   unsigned anc_stamp_ = 0;
   long swaps_made_ = 0;

@@ -54,6 +54,8 @@ class UnfoldTree {
     std::vector<int> faces;
   };
   const Split& split(int v);
+  /// The last split's result (valid until the next split or change of the tree).
+  const Split& last_split() const { return split_; }
   /// |split(v).faces| without splitting, O(1); -1 at a root.
   int split_size(int v) const {
     if (parent_[v] < 0) return -1;
