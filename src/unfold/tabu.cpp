@@ -396,6 +396,7 @@ class Solver {
     candidates_.clear();
     if (path_stamp_ >= UINT_MAX - 2) {  // after 2^31 iterations: start the marks afresh
       std::fill(on_path_.begin(), on_path_.end(), 0u);
+      std::fill(first_stamp_.begin(), first_stamp_.end(), 0u);
       path_stamp_ = 0;
     }
     path_stamp_ += 2;
