@@ -72,8 +72,10 @@ void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.skip_hopeless = false;
   if (variant.rfind("fast-t", 0) == 0) opt.start_trials = std::atoi(variant.c_str() + 6);  // fast-t8
   if (variant == "fast-steepest") opt.start = StartTree::kSteepestEdge;
-  if (variant.rfind("fast-swap", 0) == 0) {  // fast-swap, fast-swap-D (depth), fast-swapp-D (cuts on the climb only)
+  if (variant == "fast-noswap") opt.swap_moves = false;
+  if (variant.rfind("fast-swap", 0) == 0) {  // fast-swap, fast-swap-D (depth), fast-swapp-D (cuts on the climb only), any size
     opt.swap_moves = true;
+    opt.swap_max_faces = 0;
     opt.swap_on_path = variant.rfind("fast-swapp", 0) == 0;
     const size_t at = opt.swap_on_path ? 11 : 10;
     if (variant.size() > at) opt.swap_depth = std::atoi(variant.c_str() + at);

@@ -252,7 +252,8 @@ class Solver {
     tree_->reroot(r);
     if (opt_.rebuild_order) tree_->build_order(r);
 
-    collect_candidates(f, r, at_partner);
+    const bool swaps = opt_.swap_moves && (opt_.swap_max_faces <= 0 || static_cast<long>(comp.size()) <= opt_.swap_max_faces);
+    collect_candidates(f, r, at_partner, swaps);
     split_v_ = -1;  // the tree was rerooted
     Move best;
     int blocked = 0;
@@ -392,7 +393,7 @@ class Solver {
   // The nodes to try this iteration: the climb from f (to the root r, or climb_limit nodes), the faces around
   // the corners f shares with r (fan_moves), the edge swaps there (swap_moves); cheapest sides first with
   // cheap_first (ties keep that order).
-  void collect_candidates(int f, int r, bool at_partner) {
+  void collect_candidates(int f, int r, bool at_partner, bool swaps) {
     candidates_.clear();
     if (path_stamp_ >= UINT_MAX - 2) {  // after 2^31 iterations: start the marks afresh
       std::fill(on_path_.begin(), on_path_.end(), 0u);
@@ -407,7 +408,7 @@ class Solver {
       candidates_.push_back({v});
       on_path_[v] = path_stamp_;
     }
-    if (at_partner && (opt_.fan_moves || opt_.swap_moves)) {
+    if (at_partner && (opt_.fan_moves || swaps)) {
       // The faces around the corners f shares with its partner r: most overlaps are local to such a vertex
       // (docs/benchmarks.md), and re-hinging there can undo them without being on the path from f to r.
       for (int a = 0; a < 3; ++a) {
@@ -421,7 +422,7 @@ class Solver {
               on_path_[x] = path_stamp_ + 1;
               candidates_.push_back({x, -1, -1, true});
             }
-        if (opt_.swap_moves) collect_swaps_at(w);
+        if (swaps) collect_swaps_at(w);
       }
     }
     if (!opt_.cheap_first) return;
@@ -432,7 +433,7 @@ class Solver {
     for (int i = 0; i < m; ++i) {
       const int v = candidates_[i].v;
       int first = i;  // without swaps every face is listed once
-      if (opt_.swap_moves) {
+      if (swaps) {
         if (first_stamp_[v] != path_stamp_) {
           first_stamp_[v] = path_stamp_;
           first_pos_[v] = i;
@@ -565,6 +566,10 @@ TabuOptions fast_tabu_options() {
   o.skip_hopeless = true;
   o.root_at_partner = true;
   o.fan_moves = true;
+  // Edge swaps on pieces up to 5 000 faces: 1.1-2x faster there (torus 4 988, hand, bunny, Wuson, openscad's
+  // tardis), slower from 10 000 faces (docs/benchmarks.md, "Session 4").
+  o.swap_moves = true;
+  o.swap_max_faces = 5000;
   // Solved runs of the bench models went at most 2.2·n iterations without a gain (docs/benchmarks.md).
   o.stall_factor = 50;
   o.stall_seconds = 2.0;

@@ -56,10 +56,12 @@ struct TabuOptions {
   /// Each cut edge x–y there becomes a hinge, and a tree edge on the cycle that closes is cut instead: one of
   /// the swap_depth nearest to x and to y on the tree path between them (cutting x's or y's own parent link
   /// is a fan move). Tried among the climb's and fan's moves, in the same cheapest-side-first order.
-  /// Off by default: it cuts the iterations 1.2-3x at every size, but each costs more; faster up to ~5 000 faces
-  /// per piece, slower at 10 000 (docs/benchmarks.md, "Edge swaps").
+  /// It cuts the iterations 1.2-3x at every size, but each costs more: faster up to ~5 000 faces per piece,
+  /// slower at 10 000 (docs/benchmarks.md, "Session 4"), so fast_tabu_options() uses it on pieces of at most
+  /// swap_max_faces faces (0: on every piece).
   bool swap_moves = false;
   int swap_depth = 64;
+  long swap_max_faces = 0;
   /// Only swaps whose cut lies on the climb from f, so it separates f from its partner as every climb move
   /// does (false: any cut within swap_depth; measured worse).
   bool swap_on_path = true;

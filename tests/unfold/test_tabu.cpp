@@ -113,11 +113,12 @@ TEST_CASE("the stall rule never fires on a piece that is being solved, and off m
 
 namespace {
 
-// 0: the paper's Tabu, 1: the CLI's (fast_tabu_options), 2: the CLI's with edge swaps.
+// 0: the paper's Tabu, 1: the CLI's (fast_tabu_options, edge swaps on these small pieces), 2: the CLI's
+// without edge swaps.
 TabuOptions variant_options(int variant) {
   if (variant == 0) return TabuOptions{};
   TabuOptions opt = fast_tabu_options();
-  opt.swap_moves = variant == 2;
+  opt.swap_moves = variant == 1;
   return opt;
 }
 
