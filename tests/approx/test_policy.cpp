@@ -177,9 +177,10 @@ TEST_CASE("auto on a piece whose overlaps are forced: the flows' Tabu steps stop
   CHECK(r.net.method == "segmentation");
   CHECK(r.net.pieces.size() >= 2);
   check_is_net_of_its_shape(mesh, topo, r.net);
-  // Each flow step's Tabu ran at most step_iterations_per_face × 6 iterations: the whole run is quick (it was
-  // 2 s of wall clock per Tabu run, at least 8 s, before the cap).
-  CHECK(r.seconds < 3.0);
+  // Each flow step's Tabu ran at most step_iterations_per_face × 6 iterations. Before the cap each waited for
+  // the stall rule's 2 s of wall clock, millions of iterations on 6 faces; counted, not timed, so a loaded
+  // machine cannot fail it.
+  CHECK(r.iterations < 200000);
   bool flow_tried = false;
   for (const std::string& note : r.notes) flow_tried = flow_tried || note.rfind("aef", 0) == 0;
   CHECK(flow_tried);
