@@ -304,20 +304,28 @@ class Solver {
     return split_cross_;
   }
 
+  // Overlaps the last split's side would have with the rest at the place `place(visit)` puts it, counted face
+  // by face as they are placed (outward from the new hinge); stops once the count exceeds stop_above, before
+  // placing the rest of the side (the count is then > stop_above).
+  template <class Place>
+  long count_placed(long stop_above, Place&& place) {
+    long count = 0;
+    place([&](int g, const Corners2& c) {
+      ++faces_placed_;
+      count += index_->count_one(g, c, [&](int h) { return tree_->in_side(h); });
+      return count <= stop_above;
+    });
+    return count;
+  }
+
   // Edge swap `cand` (improving only): becomes `best` when it lowers the count by more. Returns whether it did.
   bool try_swap(const Candidate& cand, Move& best) {
-    auto in_side = [&](int g) { return tree_->in_side(g); };
     split_at(cand.v);
     const int old_cross = cross_of_split();
     const int bound = std::min(best.delta, 0);
     if (static_cast<long>(old_cross) + bound <= 0) return false;  // it cannot win
     const long stop_above = static_cast<long>(old_cross) + bound - 1;
-    long count = 0;
-    tree_->place_swap_until(cand.x, cand.k, placed_, [&](int g, const Corners2& c) {
-      ++faces_placed_;
-      count += index_->count_one(g, c, in_side);
-      return count <= stop_above;
-    });
+    const long count = count_placed(stop_above, [&](auto&& visit) { tree_->place_swap_until(cand.x, cand.k, placed_, visit); });
     if (count > stop_above) return false;
     best = {static_cast<int>(count) - old_cross, cand.v, cand.k, cand.x};
     return true;
@@ -327,7 +335,6 @@ class Solver {
   // (improving only for a fan face). Counts the tabu ones in `blocked`. Returns whether best now lowers the count.
   bool try_node(const Candidate& cand, Move& best, int& blocked) {
     const int v = cand.v;
-    auto in_side = [&](int g) { return tree_->in_side(g); };
     // Cut edges first (O(1) each): a split costs the smaller side, so only split where a move may exist;
     // the split's marks then tell which neighbours lie in v's subtree.
     int open[3], no = 0;
@@ -354,15 +361,9 @@ class Solver {
     for (int i = 0; i < ne; ++i) {
       const int k = edges[i];
       const int bound = to_beat();
-      // Place and count face by face, outward from the new hinge: stop as soon as the move cannot beat the
-      // best one, before placing the rest of the side.
+      // Stop placing as soon as the move cannot beat the best one.
       const long stop_above = bound == INT_MAX ? LONG_MAX : static_cast<long>(old_cross) + bound - 1;
-      long count = 0;
-      tree_->place_split_until(k, placed_, [&](int g, const Corners2& c) {
-        ++faces_placed_;
-        count += index_->count_one(g, c, in_side);
-        return count <= stop_above;
-      });
+      const long count = count_placed(stop_above, [&](auto&& visit) { tree_->place_split_until(k, placed_, visit); });
       const int delta = count > stop_above ? INT_MAX : static_cast<int>(count) - old_cross;
       if (delta < best.delta) best = {delta, v, k, -1};
     }
@@ -518,13 +519,13 @@ class Solver {
   std::unique_ptr<UnfoldTree> tree_;
   std::unique_ptr<OverlapIndex> index_;
   std::vector<Corners2> placed_;
-  std::vector<std::vector<int>> vertex_faces_;  // faces per vertex (fan_moves)
+  std::vector<std::vector<int>> vertex_faces_;  // faces per vertex (fan_moves, swap_moves)
   std::vector<unsigned> on_path_;               // path_stamp_: on the climb; path_stamp_ + 1: a fan face added
   unsigned path_stamp_ = 0;
   std::vector<std::array<int, 3>> keyed_;      // cheap_first's sort keys
   std::vector<unsigned> first_stamp_;           // path_stamp_: first_pos_ holds the face's first candidate
   std::vector<int> first_pos_;
-  int split_v_ = -1, split_cross_ = 0;          // the last split's face and its overlaps across (split_and_cross)
+  int split_v_ = -1, split_cross_ = 0;          // the last split's face (split_at), its overlaps across (-1: not counted)
   std::vector<Candidate> candidates_;           // in the order collected; keyed_[i][2] is the i-th to try
   std::vector<unsigned> anc_;                   // anc_stamp_ / + 1: passed by the walk up from x / y
   unsigned anc_stamp_ = 0;
