@@ -127,8 +127,10 @@ class Solver {
         ++since_best;
       }
       if (since_best > 0 && since_best % clear_after_ == 0) tabu_.clear();
-      const bool restart = (opt_.restart_after > 0 && since_best >= opt_.restart_after) ||
-                           (opt_.restart_factor > 0 && since_best >= opt_.restart_factor * overlapping_piece_faces_);
+      // Never at 0 overlaps: the loop ends there (the factor rule alone would hold, with no faces overlapping).
+      const bool restart = index_->total() > 0 &&
+                           ((opt_.restart_after > 0 && since_best >= opt_.restart_after) ||
+                            (opt_.restart_factor > 0 && since_best >= opt_.restart_factor * overlapping_piece_faces_));
       if (restart) {
         save_if_best();
         restart_overlapping_pieces();
@@ -160,8 +162,11 @@ class Solver {
     return std::chrono::duration<double>(t - start_).count();
   }
 
-  void reset(const std::vector<int>& parent) {
+  // A new tree and overlap index for `parent`; the faces `kept` keep their corners from `kept_corners`.
+  void reset(const std::vector<int>& parent, const std::vector<int>& kept = {},
+             const std::vector<Corners2>& kept_corners = {}) {
     tree_ = std::make_unique<UnfoldTree>(mesh_, topo_, parent);
+    tree_->restore_corners(kept, kept_corners);
     index_ = std::make_unique<OverlapIndex>(all_faces_, tree_->all_corners(), component_, cell_);
     tabu_.clear();
     // Overlaps per piece (pairs never cross pieces), then kept up to date move by move in iterate().
@@ -210,19 +215,20 @@ class Solver {
     reset(best);
   }
 
-  // A fresh start tree for the pieces that still overlap; the others keep their nets.
+  // A fresh start tree for the pieces that still overlap; the others keep their nets, corners included.
   void restart_overlapping_pieces() {
     const std::vector<int> current = tree_->parents();
+    const std::vector<Corners2> current_corners = tree_->all_corners();
     const std::vector<int> counts = piece_count_;
     start_fresh(std::max(1, opt_.start_trials));
     std::vector<int> parent = tree_->parents();
-    bool kept = false;
-    for (size_t f = 0; f < parent.size(); ++f)
+    std::vector<int> kept;
+    for (int f = 0; f < static_cast<int>(parent.size()); ++f)
       if (counts[component_[f]] == 0) {
         parent[f] = current[f];
-        kept = true;
+        kept.push_back(f);
       }
-    if (kept) reset(parent);
+    if (!kept.empty()) reset(parent, kept, current_corners);
   }
 
   void save_if_best() {

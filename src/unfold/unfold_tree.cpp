@@ -37,6 +37,10 @@ UnfoldTree::UnfoldTree(const Mesh& mesh, const Topology& topo, const std::vector
   pos_.assign(n, -1);
 }
 
+void UnfoldTree::restore_corners(const std::vector<int>& faces, const std::vector<Corners2>& corners) {
+  for (int f : faces) corners_[f] = corners[f];
+}
+
 void UnfoldTree::build_order(int r) {
   const int n = num_faces();
   if (static_cast<int>(tin_.size()) != n) tin_.assign(n, 0), tout_.assign(n, 0);

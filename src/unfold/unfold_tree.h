@@ -29,6 +29,11 @@ class UnfoldTree {
   const std::vector<int>& parents() const { return parent_; }
   const Topology& topology() const { return topo_; }
 
+  /// Gives `faces` the corners they have in `corners` (indexed by face). \pre their parent links are the
+  /// ones those corners were placed with (e.g. solved pieces kept across a rebuild: placed afresh along
+  /// another chain of hinges, their corners could differ in the last bits, and exactly touching faces overlap).
+  void restore_corners(const std::vector<int>& faces, const std::vector<Corners2>& corners);
+
   /// Makes r the root of its piece by reversing the parent links on its path; no face moves. O(depth of r).
   void reroot(int r);
 

@@ -41,10 +41,11 @@ inline bool random_swap(const UnfoldTree& tree, const Topology& topo, Rng& rng, 
       up_x.pop_back();
       up_y.pop_back();
     }
-    std::vector<int> cycle = up_x;
-    cycle.insert(cycle.end(), up_y.begin(), up_y.end());
-    if (cycle.empty()) continue;
-    v = cycle[rng.below(cycle.size())];
+    // v: a random face of the cycle, up_x then up_y (no joined copy: GCC 12 warns falsely on that insert).
+    const size_t length = up_x.size() + up_y.size();
+    if (length == 0) continue;
+    const size_t i = rng.below(length);
+    v = i < up_x.size() ? up_x[i] : up_y[i - up_x.size()];
     return true;
   }
   return false;

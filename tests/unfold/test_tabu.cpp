@@ -2,6 +2,7 @@
 
 #include "mesh/generators.h"
 #include "mesh/generators_more.h"
+#include "mesh/load.h"
 #include "mesh/topology.h"
 #include "mesh/validate.h"
 #include "unfold/hard_meshes.h"
@@ -12,6 +13,7 @@
 #include "unfold/placement.h"
 #include "unfold/segment.h"
 #include "unfold/tabu.h"
+#include "support/test_models.h"
 
 using namespace flowfold;
 
@@ -246,4 +248,52 @@ TEST_CASE("Tabu's per-piece overlap counts of its best net equal a brute-force c
       CHECK(r.piece_overlaps[1] > 0);
     }
   }
+}
+
+TEST_CASE("a solved run stops at the iteration that solved it, without a restart there") {
+  // The restart rule (restart_factor · faces of the overlapping pieces) reads 0 once nothing overlaps: a
+  // restart must not fire then. With the factor this large no other restart can come in the budget.
+  for (const auto& [name, mesh] : test_meshes()) {
+    const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      TabuOptions opt = fast_tabu_options();
+      opt.seed = seed;
+      opt.time_limit = 0;
+      opt.max_iterations = 3000;
+      opt.restart_factor = 1e9;
+      const TabuResult r = tabu_unfold(mesh, topo, opt);
+      CAPTURE(name);
+      CAPTURE(seed);
+      REQUIRE(r.overlap_free);
+      CHECK(r.restarts == 0);
+      CHECK(r.iterations < opt.max_iterations);
+      if (r.iterations <= 1) continue;  // max_iterations 0 would mean no limit
+      opt.max_iterations = r.iterations - 1;
+      CHECK_FALSE(tabu_unfold(mesh, topo, opt).overlap_free);
+    }
+  }
+}
+
+TEST_CASE("openscad's tardis: Tabu stops at its first overlap-free net (when FLOWFOLD_TEST_MODELS is set)") {
+  // Its solved net, placed afresh from the root, overlaps where faces touched exactly: a restart at 0 overlaps
+  // used to rebuild it so and run on to the budget (1.6 s of work reported after 10-30 s).
+  const std::string path =
+      test::fetched_model("openscad-testing-data/root/usr/share/openscad/testdata/scad/misc/bad-stl-tardis.stl");
+  if (path.empty()) {
+    MESSAGE("FLOWFOLD_TEST_MODELS not set or without openscad-testing-data: bad-stl-tardis.stl skipped");
+    return;
+  }
+  Mesh mesh = load_mesh(path);
+  REQUIRE(validate_mesh(mesh, {}).unfoldable());
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  TabuOptions opt = fast_tabu_options();
+  opt.time_limit = 0;
+  opt.max_iterations = 40000;
+  const TabuResult r = tabu_unfold(mesh, topo, opt);
+  REQUIRE(r.overlap_free);
+  CHECK(r.iterations < opt.max_iterations);
+  const NetCheck check = check_net(mesh, topo, r.net);
+  CHECK(check.ok);
+  CHECK(check.overlaps == 0);
+  CHECK(check.mirrored == 0);
 }
