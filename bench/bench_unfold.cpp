@@ -176,8 +176,9 @@ int main(int argc, char** argv) {
             };
           const TabuResult r = tabu_unfold(mesh, topo, opt);
           if (progress)
-            std::fprintf(stderr, "  seed %d: %ld iterations, %ld worsening moves adding %ld overlaps (most %d), %ld swaps, %.1f s, %d left\n",
-                         seed, r.iterations, r.worsening_moves, r.worsening_added, r.worst_move, r.swaps, r.seconds, r.overlaps);
+            std::fprintf(stderr, "  seed %d: %ld iterations, %ld worsening moves adding %ld overlaps (most %d), %ld swaps, %d restarts, %.1f s, %d left\n",
+                         seed, r.iterations, r.worsening_moves, r.worsening_added, r.worst_move, r.swaps, r.restarts,
+                         r.seconds, r.overlaps);
           const NetCheck check = check_net(mesh, topo, r.net);
           initial.push_back(r.initial_overlaps);
           stalled += r.stalled;
