@@ -265,6 +265,8 @@ class Solver {
     int blocked = 0;
     for (size_t i = 0; i < candidates_.size(); ++i) {
       const Candidate& cand = candidates_[opt_.cheap_first ? keyed_[i][2] : static_cast<int>(i)];
+      // With a neutral move in hand, only sides up to neutral_side_limit are worth splitting for an improving one.
+      if (opt_.neutral_side_limit > 0 && best.delta == 0 && tree_->split_size(cand.v) > opt_.neutral_side_limit) continue;
       if (cand.x >= 0 ? try_swap(cand, best) : try_node(cand, best, blocked)) break;  // the first move that lowers the count
     }
     if (best.v < 0) {
@@ -580,6 +582,8 @@ TabuOptions fast_tabu_options() {
   // Solved runs of the bench models went at most 2.2·n iterations without a gain (docs/benchmarks.md).
   o.stall_factor = 50;
   o.stall_seconds = 2.0;
+  // Torus 19 722: 3/5 -> 5/5 solved in 60 s; bumpy 20 480: 112 -> 90 s over 5 seeds (docs/benchmarks.md, "Session 5").
+  o.neutral_side_limit = 500;
   return o;
 }
 

@@ -80,6 +80,10 @@ struct TabuOptions {
   /// A worsening move (no improving one was found) that adds more than this many overlaps is not made; the
   /// iteration then changes nothing. 0 = every such move is made (the paper).
   int worsen_limit = 0;
+  /// Once a neutral move (count unchanged) is in hand, the climb's search for an improving one skips sides of
+  /// more than this many faces: they cost the most to split and place, and a neutral move is made anyway when
+  /// none improves (without neutral moves Tabu stalls: docs/benchmarks.md, "Session 5"). 0 = no limit (the paper).
+  long neutral_side_limit = 0;
   ProgressCallback progress;     ///< called about 4 times a second with stage "tabu"
 };
 

@@ -297,3 +297,25 @@ TEST_CASE("openscad's tardis: Tabu stops at its first overlap-free net (when FLO
   CHECK(check.overlaps == 0);
   CHECK(check.mirrored == 0);
 }
+
+TEST_CASE("neutral_side_limit: a limit no side reaches changes nothing; a small one still gives valid nets") {
+  const Mesh mesh = make_spiky_sphere(3, 0.3, 1.0, 7);
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  TabuOptions opt = fast_tabu_options();
+  opt.time_limit = 0;
+  opt.max_iterations = 2000;
+  opt.neutral_side_limit = 0;
+  const TabuResult off = tabu_unfold(mesh, topo, opt);
+  opt.neutral_side_limit = mesh.num_faces();  // no side is larger than the piece
+  const TabuResult unreached = tabu_unfold(mesh, topo, opt);
+  CHECK(unreached.iterations == off.iterations);
+  CHECK(unreached.faces_placed == off.faces_placed);
+  CHECK(net_to_json(mesh, unreached.net) == net_to_json(mesh, off.net));
+  opt.neutral_side_limit = 4;  // binding on most climbs
+  const TabuResult small = tabu_unfold(mesh, topo, opt);
+  CHECK(small.faces_placed != off.faces_placed);  // the limit was applied
+  const NetCheck check = check_net(mesh, topo, small.net);
+  CHECK(check.ok);
+  CHECK(check.mirrored == 0);
+  CHECK(check.overlaps == small.overlaps);
+}
