@@ -49,6 +49,14 @@ Mesh make_saddle_fan(int k, double wave) {
   return mesh;
 }
 
+// The CLI's options with an iteration budget and no clock, so a run repeats exactly.
+TabuOptions fast_options_for(long max_iterations) {
+  TabuOptions opt = fast_tabu_options();
+  opt.time_limit = 0;
+  opt.max_iterations = max_iterations;
+  return opt;
+}
+
 double angle_sum_at_centre(const Mesh& mesh) {
   double sum = 0.0;
   for (int f = 0; f < mesh.num_faces(); ++f) {
@@ -256,10 +264,8 @@ TEST_CASE("a solved run stops at the iteration that solved it, without a restart
   for (const auto& [name, mesh] : test_meshes()) {
     const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-      TabuOptions opt = fast_tabu_options();
+      TabuOptions opt = fast_options_for(3000);
       opt.seed = seed;
-      opt.time_limit = 0;
-      opt.max_iterations = 3000;
       opt.restart_factor = 1e9;
       const TabuResult r = tabu_unfold(mesh, topo, opt);
       CAPTURE(name);
@@ -286,9 +292,7 @@ TEST_CASE("openscad's tardis: Tabu stops at its first overlap-free net (when FLO
   Mesh mesh = load_mesh(path);
   REQUIRE(validate_mesh(mesh, {}).unfoldable());
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-  TabuOptions opt = fast_tabu_options();
-  opt.time_limit = 0;
-  opt.max_iterations = 40000;
+  const TabuOptions opt = fast_options_for(40000);
   const TabuResult r = tabu_unfold(mesh, topo, opt);
   REQUIRE(r.overlap_free);
   CHECK(r.iterations < opt.max_iterations);
@@ -301,9 +305,7 @@ TEST_CASE("openscad's tardis: Tabu stops at its first overlap-free net (when FLO
 TEST_CASE("neutral_side_limit: a limit no side reaches changes nothing; a small one still gives valid nets") {
   const Mesh mesh = make_spiky_sphere(3, 0.3, 1.0, 7);
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-  TabuOptions opt = fast_tabu_options();
-  opt.time_limit = 0;
-  opt.max_iterations = 2000;
+  TabuOptions opt = fast_options_for(2000);
   opt.neutral_side_limit = 0;
   const TabuResult off = tabu_unfold(mesh, topo, opt);
   opt.neutral_side_limit = mesh.num_faces();  // no side is larger than the piece
