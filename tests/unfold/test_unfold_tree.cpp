@@ -104,3 +104,46 @@ TEST_CASE("subtree sizes and splits kept under reroots, moves and edge swaps equ
   CHECK(moves > 150);  // about a third of the random picks are legal moves
   CHECK(swaps > 150);
 }
+
+TEST_CASE("restore_corners: a tree rebuilt from the parent links takes back the corners a piece had") {
+  // Two pieces; after moves, rebuild from the parents and restore one piece: its corners are bit for bit the
+  // moved tree's, the other piece is placed afresh, and the net is still valid (same links, same lengths).
+  const Mesh mesh = side_by_side(make_torus(2.0, 0.6, 12, 6), make_spiky_sphere(2, 0.4, 1.5, 9), Vec3(6, 0, 0));
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  const int n = mesh.num_faces();
+  Rng rng(5);
+  UnfoldTree moved(mesh, topo, steepest_edge_tree(mesh, topo, random_direction(rng)));
+  for (int step = 0; step < 300; ++step) {
+    moved.reroot(static_cast<int>(rng.below(n)));
+    int v, k;
+    if (!test::random_move(moved, topo, rng, v, k)) continue;
+    std::vector<Corners2> placed;
+    moved.split(v);
+    moved.place_split(k, placed);
+    moved.commit_split(k, placed);
+  }
+  std::vector<int> size, root_of;
+  fresh_sizes(moved.parents(), size, root_of);
+  const int kept_root = root_of[0];
+  std::vector<int> kept;
+  for (int f = 0; f < n; ++f)
+    if (root_of[f] == kept_root) kept.push_back(f);
+  REQUIRE(!kept.empty());
+  REQUIRE(static_cast<int>(kept.size()) < n);
+  UnfoldTree rebuilt(mesh, topo, moved.parents());
+  rebuilt.restore_corners(kept, moved.all_corners());
+  int differs_elsewhere = 0;
+  for (int f = 0; f < n; ++f) {
+    const bool same = rebuilt.corners(f) == moved.corners(f);
+    if (root_of[f] == kept_root) CHECK(same);
+    else differs_elsewhere += !same;
+  }
+  CHECK(differs_elsewhere > 0);  // placed afresh from the root, not copied
+  NetCheckOptions no_count;  // the tree's net carries no overlap count to compare with
+  no_count.count_overlaps = false;
+  const NetCheck check = check_net(mesh, topo, rebuilt.to_net(mesh), no_count);
+  INFO((check.problems.empty() ? std::string() : check.problems.front()));
+  CHECK(check.ok);
+  CHECK(check.mirrored == 0);
+  CHECK(check.max_length_error <= 1e-9);
+}
