@@ -73,6 +73,7 @@ void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant.rfind("fast-t", 0) == 0) opt.start_trials = std::atoi(variant.c_str() + 6);  // fast-t8
   if (variant == "fast-steepest") opt.start = StartTree::kSteepestEdge;
   if (variant == "fast-noswap") opt.swap_moves = false;
+  if (variant.rfind("fast-W", 0) == 0) opt.side_limit_delta = std::atoi(variant.c_str() + 6);  // fast-W2
   if (variant.rfind("fast-nc", 0) == 0) opt.neutral_side_limit = std::atol(variant.c_str() + 7);  // fast-nc500
   if (variant.rfind("fast-swap", 0) == 0) {  // fast-swap, fast-swap-D (depth), fast-swapp-D (cuts on the climb only), any size
     opt.swap_moves = true;

@@ -265,8 +265,10 @@ class Solver {
     int blocked = 0;
     for (size_t i = 0; i < candidates_.size(); ++i) {
       const Candidate& cand = candidates_[opt_.cheap_first ? keyed_[i][2] : static_cast<int>(i)];
-      // With a neutral move in hand, only sides up to neutral_side_limit are worth splitting for an improving one.
-      if (opt_.neutral_side_limit > 0 && best.delta == 0 && tree_->split_size(cand.v) > opt_.neutral_side_limit) continue;
+      // With a neutral (or mild, side_limit_delta) move in hand, only sides up to neutral_side_limit are split.
+      if (opt_.neutral_side_limit > 0 && best.delta <= opt_.side_limit_delta &&
+          tree_->split_size(cand.v) > opt_.neutral_side_limit)
+        continue;
       if (cand.x >= 0 ? try_swap(cand, best) : try_node(cand, best, blocked)) break;  // the first move that lowers the count
     }
     if (best.v < 0) {

@@ -84,6 +84,10 @@ struct TabuOptions {
   /// more than this many faces: they cost the most to split and place, and a neutral move is made anyway when
   /// none improves (without neutral moves Tabu stalls: docs/benchmarks.md, "Session 5"). 0 = no limit (the paper).
   long neutral_side_limit = 0;
+  /// The limit above also applies once the move in hand adds at most this many overlaps (0: neutral moves
+  /// only). Measured at 2: bumpy 20 480 1.4x faster, torus 19 722 and the hand slower (docs/benchmarks.md,
+  /// "Session 5"), so not the default.
+  int side_limit_delta = 0;
   ProgressCallback progress;     ///< called about 4 times a second with stage "tabu"
 };
 
