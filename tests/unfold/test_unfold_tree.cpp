@@ -32,11 +32,15 @@ void fresh_sizes(const std::vector<int>& parent, std::vector<int>& size, std::ve
   }
 }
 
+// Two pieces: a torus and a spiky sphere side by side.
+Mesh two_pieces() {
+  return side_by_side(make_torus(2.0, 0.6, 12, 6), make_spiky_sphere(2, 0.4, 1.5, 9), Vec3(6, 0, 0));
+}
+
 }  // namespace
 
 TEST_CASE("subtree sizes and splits kept under reroots, moves and edge swaps equal a fresh computation") {
-  // Two pieces: a torus and a spiky sphere side by side.
-  const Mesh mesh = side_by_side(make_torus(2.0, 0.6, 12, 6), make_spiky_sphere(2, 0.4, 1.5, 9), Vec3(6, 0, 0));
+  const Mesh mesh = two_pieces();
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
   const int n = mesh.num_faces();
   Rng rng(11);
@@ -108,7 +112,7 @@ TEST_CASE("subtree sizes and splits kept under reroots, moves and edge swaps equ
 TEST_CASE("restore_corners: a tree rebuilt from the parent links takes back the corners a piece had") {
   // Two pieces; after moves, rebuild from the parents and restore one piece: its corners are bit for bit the
   // moved tree's, the other piece is placed afresh, and the net is still valid (same links, same lengths).
-  const Mesh mesh = side_by_side(make_torus(2.0, 0.6, 12, 6), make_spiky_sphere(2, 0.4, 1.5, 9), Vec3(6, 0, 0));
+  const Mesh mesh = two_pieces();
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
   const int n = mesh.num_faces();
   Rng rng(5);
