@@ -1,8 +1,10 @@
 // Benchmark of Tabu Unfolding (not a timed test): generated meshes at several sizes, several seeds, plain
 // Tabu (the paper's) against our defaults (fast_tabu_options) in the same run. Every reported success is a
 // net verified by check_net (brute-force overlap count, lengths, orientation, hinges).
-//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|both|all|new|order|A,B,...] [--progress]
+//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|fast-wK|fast-tK|fast-noswap|fast-swap-D|fast-swapp-D|fast-ncK|fast-WK|both|all|new|order|A,B,...] [--progress]
 //                [--model FILE]... (real models instead of the generated ones)
+// K/D are numbers: fast-sK stall factor, fast-wK worsen limit, fast-tK start trials, fast-swap(p)-D swap depth,
+// fast-ncK neutral_side_limit (fast: 500), fast-WK side_limit_delta.
 // Prints a Markdown table: mesh, faces, variant, successes/seeds, median seconds and iterations (successes only).
 #include <algorithm>
 #include <cstdio>
@@ -144,7 +146,7 @@ int main(int argc, char** argv) {
                               : std::vector<std::string>{v};
     } else {
       std::fprintf(stderr, "usage: bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] "
-                           "[--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|both|all|new|order|A,B,...] [--progress] [--model FILE]...\n");
+                           "[--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|fast-wK|fast-tK|fast-noswap|fast-swap-D|fast-swapp-D|fast-ncK|fast-WK|both|all|new|order|A,B,...] [--progress] [--model FILE]...\n");
       return 2;
     }
   }
