@@ -7,6 +7,7 @@
 // fast-ncK neutral_side_limit (fast: 500), fast-WK side_limit_delta.
 // Prints a Markdown table: mesh, faces, variant, successes/seeds, median seconds and iterations (successes only).
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -58,25 +59,36 @@ Mesh make_case(const std::string& name, int faces) {
 //   fast-norestart: fast-nofan + fan_moves (improving moves at the faces around the vertices f shares with its partner).
 //   fast:    fast-norestart + restart_factor 1 (fresh start trees for the overlapping pieces after n iterations without a new best).
 // plain-order: plain rebuilding the preorder (plain as of commit 6b3488b; same moves as plain).
+// Whether `variant` is `prefix` followed by a number (fast-s200), and that number. A digit must follow, so
+// fast-swap, fast-steepest and fast-nostall are not read as fast-s with 0.
+bool numbered(const std::string& variant, const char* prefix, long& value) {
+  const size_t n = std::strlen(prefix);
+  if (variant.compare(0, n, prefix) != 0 || variant.size() <= n || !std::isdigit(static_cast<unsigned char>(variant[n])))
+    return false;
+  value = std::atol(variant.c_str() + n);
+  return true;
+}
+
 void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant == "fast-bottom-up" || variant == "fast-v1" || variant == "fast-v2" || variant == "plain-order")
     opt.rebuild_order = true;
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.root_at_partner = false;
-  if (variant.rfind("fast-p", 0) == 0) opt.partner_percent = std::atoi(variant.c_str() + 6);  // fast-p50
+  long k = 0;  // the number of a numbered variant (fast-p50, fast-s200, ...)
+  if (numbered(variant, "fast-p", k)) opt.partner_percent = static_cast<int>(k);
   if (variant == "fast-bottom-up") opt.cheap_first = false;
   if (variant == "fast-nostall") opt.stall_factor = 0;
   if (variant == "fast-norestart" || variant == "fast-nofan" || variant == "fast-v1" || variant == "fast-v2" ||
       variant == "fast-bottom-up")
     opt.restart_factor = 0;
   if (variant == "fast-nofan" || variant == "fast-v1" || variant == "fast-v2" || variant == "fast-bottom-up") opt.fan_moves = false;
-  if (variant.rfind("fast-w", 0) == 0) opt.worsen_limit = std::atoi(variant.c_str() + 6);  // fast-w20
-  if (variant.rfind("fast-s", 0) == 0 && variant != "fast-nostall") opt.stall_factor = std::atol(variant.c_str() + 6);  // fast-s200
+  if (numbered(variant, "fast-w", k)) opt.worsen_limit = static_cast<int>(k);
+  if (numbered(variant, "fast-s", k)) opt.stall_factor = k;
   if (variant == "fast-bottom-up" || variant == "fast-v1") opt.skip_hopeless = false;
-  if (variant.rfind("fast-t", 0) == 0) opt.start_trials = std::atoi(variant.c_str() + 6);  // fast-t8
+  if (numbered(variant, "fast-t", k)) opt.start_trials = static_cast<int>(k);
   if (variant == "fast-steepest") opt.start = StartTree::kSteepestEdge;
   if (variant == "fast-noswap") opt.swap_moves = false;
-  if (variant.rfind("fast-W", 0) == 0) opt.side_limit_delta = std::atoi(variant.c_str() + 6);  // fast-W2
-  if (variant.rfind("fast-nc", 0) == 0) opt.neutral_side_limit = std::atol(variant.c_str() + 7);  // fast-nc500
+  if (numbered(variant, "fast-W", k)) opt.side_limit_delta = static_cast<int>(k);
+  if (numbered(variant, "fast-nc", k)) opt.neutral_side_limit = k;
   if (variant.rfind("fast-swap", 0) == 0) {  // fast-swap, fast-swap-D (depth), fast-swapp-D (cuts on the climb only), any size
     opt.swap_moves = true;
     opt.swap_max_faces = 0;
