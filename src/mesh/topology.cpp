@@ -75,4 +75,20 @@ int face_components(const Topology& topo, std::vector<int>& component_of_face) {
   return count;
 }
 
+std::vector<ComponentCounts> component_counts(const std::vector<Triangle>& faces, const Topology& topo,
+                                              const std::vector<int>& component, int count) {
+  std::vector<ComponentCounts> counts(count);
+  std::vector<std::pair<int, int>> component_vertex;
+  component_vertex.reserve(3 * faces.size());
+  for (size_t f = 0; f < faces.size(); ++f) {
+    ++counts[component[f]].faces;
+    for (int v : faces[f]) component_vertex.push_back({component[f], v});
+  }
+  std::sort(component_vertex.begin(), component_vertex.end());
+  component_vertex.erase(std::unique(component_vertex.begin(), component_vertex.end()), component_vertex.end());
+  for (const auto& cv : component_vertex) ++counts[cv.first].vertices;
+  for (const Edge& e : topo.edges) ++counts[component[e.sides[0][0]]].edges;
+  return counts;
+}
+
 }  // namespace flowfold

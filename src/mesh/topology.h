@@ -32,4 +32,14 @@ Topology build_topology(int num_vertices, const std::vector<Triangle>& faces);
 /// their smallest face. Returns the number of components.
 int face_components(const Topology& topo, std::vector<int>& component_of_face);
 
+/// Vertices, edges and faces of one component; V − E + F is its Euler characteristic (2 for a closed sphere).
+struct ComponentCounts {
+  int vertices = 0, edges = 0, faces = 0;
+  int euler() const { return vertices - edges + faces; }
+};
+/// Counts per component (`component` from face_components, `count` of them). A vertex shared by two
+/// components (non-manifold) counts in both; an edge counts in the component of its first side's face.
+std::vector<ComponentCounts> component_counts(const std::vector<Triangle>& faces, const Topology& topo,
+                                              const std::vector<int>& component, int count);
+
 }  // namespace flowfold

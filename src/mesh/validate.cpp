@@ -451,30 +451,23 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
   std::vector<int> comp;
   const int ncomp = face_components(topo, comp);
   r.components.assign(ncomp, {});
+  const std::vector<ComponentCounts> counts = component_counts(m.faces, topo, comp, ncomp);
+  for (int c = 0; c < ncomp; ++c) {
+    r.components[c].vertices = counts[c].vertices;
+    r.components[c].edges = counts[c].edges;
+    r.components[c].faces = counts[c].faces;
+  }
   for (int f = 0; f < m.num_faces(); ++f) {
     ComponentReport& c = r.components[comp[f]];
-    ++c.faces;
     double a = face_area(m.positions, m.faces[f]);
     if (std::isfinite(a)) {
       c.area += a;
       r.area += a;
     }
   }
-  // Vertices per component (a vertex shared by two components counts in both: it is non-manifold then).
-  {
-    std::vector<std::pair<int, int>> cv;
-    cv.reserve(3 * m.faces.size());
-    for (int f = 0; f < m.num_faces(); ++f)
-      for (int v : m.faces[f]) cv.push_back({comp[f], v});
-    std::sort(cv.begin(), cv.end());
-    cv.erase(std::unique(cv.begin(), cv.end()), cv.end());
-    for (auto& [c, v] : cv) ++r.components[c].vertices;
-  }
   UnionFind boundary(m.num_vertices());
   std::vector<char> on_boundary(m.num_vertices(), 0);
   for (const Edge& e : topo.edges) {
-    const int f0 = e.sides[0][0];
-    ++r.components[comp[f0]].edges;
     if (e.sides.size() == 1) {
       ++r.boundary_edges;
       boundary.unite(e.v0, e.v1);

@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "mesh/generators.h"
+#include "mesh/generators_more.h"
 #include "mesh/topology.h"
 
 using namespace flowfold;
@@ -32,6 +33,26 @@ TEST_CASE("torus has Euler characteristic 0, open cylinder has boundary edges") 
   int boundary = 0;
   for (const Edge& e : c.edges) boundary += e.sides.size() == 1;
   CHECK(boundary == 20);
+}
+
+TEST_CASE("component_counts: V, E, F and the Euler characteristic of each component") {
+  // A sphere (2), a torus (0) and an open cylinder (0: an annulus), in that face order.
+  const Mesh sphere = make_icosphere(1), torus = make_torus(2, 0.5, 12, 8), cyl = make_open_cylinder(1, 2, 10, 3);
+  const Mesh all = side_by_side(side_by_side(sphere, torus, Vec3(5, 0, 0)), cyl, Vec3(10, 0, 0));
+  const Topology t = build_topology(all.num_vertices(), all.faces);
+  std::vector<int> comp;
+  REQUIRE(face_components(t, comp) == 3);
+  const std::vector<ComponentCounts> counts = component_counts(all.faces, t, comp, 3);
+  const Mesh* parts[3] = {&sphere, &torus, &cyl};
+  for (int c = 0; c < 3; ++c) {
+    const Topology own = build_topology(parts[c]->num_vertices(), parts[c]->faces);
+    CHECK(counts[c].faces == parts[c]->num_faces());
+    CHECK(counts[c].vertices == parts[c]->num_vertices());
+    CHECK(counts[c].edges == own.num_edges());
+  }
+  CHECK(counts[0].euler() == 2);
+  CHECK(counts[1].euler() == 0);
+  CHECK(counts[2].euler() == 0);
 }
 
 TEST_CASE("generated closed meshes are outward oriented (positive signed volume)") {
