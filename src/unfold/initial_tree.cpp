@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numeric>
 #include <queue>
+#include <stdexcept>
 #include <tuple>
 
 #include "unfold/overlap_index.h"
@@ -21,6 +22,20 @@ int find_root(std::vector<int>& up, int x) {
 }
 
 }  // namespace
+
+std::vector<GreedyOrder> component_orders(const Mesh& mesh, const Topology& topo, GreedyOrder order) {
+  std::vector<int> component;
+  const int count = face_components(topo, component);
+  if (order != GreedyOrder::kByTopology) return std::vector<GreedyOrder>(count, order);
+  const std::vector<ComponentCounts> counts = component_counts(mesh.faces, topo, component, count);
+  std::vector<GreedyOrder> orders(count);
+  for (int c = 0; c < count; ++c) orders[c] = counts[c].euler() == 2 ? GreedyOrder::kAcross : GreedyOrder::kSweep;
+  return orders;
+}
+
+std::vector<int> greedy_tree(const Mesh& mesh, const Topology& topo, const Vec3& direction, GreedyOrder order) {
+  return greedy_tree(mesh, topo, direction, component_orders(mesh, topo, order));
+}
 
 Vec3 random_direction(Rng& rng) {
   for (;;) {
@@ -67,10 +82,13 @@ std::vector<int> spanning_forest(const Topology& topo, const std::vector<char>& 
   return parent;
 }
 
-std::vector<int> greedy_tree(const Mesh& mesh, const Topology& topo, const Vec3& direction) {
+std::vector<int> greedy_tree(const Mesh& mesh, const Topology& topo, const Vec3& direction,
+                             const std::vector<GreedyOrder>& orders) {
   const int n = mesh.num_faces();
   std::vector<int> component;
-  face_components(topo, component);
+  const int num_components = face_components(topo, component);
+  if (static_cast<int>(orders.size()) != num_components)
+    throw std::invalid_argument("greedy_tree: one order per component expected");
   double cell = 0.0;
   for (int f = 0; f < n; ++f)
     for (int k = 0; k < 3; ++k) cell += (mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k)).norm();
@@ -85,10 +103,15 @@ std::vector<int> greedy_tree(const Mesh& mesh, const Topology& topo, const Vec3&
   using Entry = std::tuple<double, long, int, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open, deferred;
   long seq = 0;
+  // The key of placing f's neighbour across edge k (smallest first).
   auto hinge_key = [&](int f, int k) {
+    if (orders[component[f]] == GreedyOrder::kSweep) {
+      const int g = topo.neighbor[f][k];
+      return -direction.dot(mesh.corner(g, 0) + mesh.corner(g, 1) + mesh.corner(g, 2));  // highest centroid
+    }
     const Vec3 e = mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k);
     const double len = e.norm();
-    return len > 0.0 ? std::abs(direction.dot(e)) / len : 1.0;
+    return len > 0.0 ? std::abs(direction.dot(e)) / len : 1.0;  // |cos| to the direction
   };
   auto accept = [&](int g, int k, const Corners2& c) {
     placed[g] = 1;

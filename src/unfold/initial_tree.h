@@ -18,11 +18,27 @@ Vec3 random_direction(Rng& rng);
 /// (Kruskal order = topology edge order). One tree per connected component, rooted at its smallest face.
 std::vector<int> steepest_edge_tree(const Mesh& mesh, const Topology& topo, const Vec3& direction);
 
+/// The order in which greedy_tree grows the net.
+enum class GreedyOrder {
+  kAcross,  ///< hinges whose edge is most perpendicular to the direction first (strips along it)
+  kSweep,   ///< faces highest along the direction first (the net grows in bands across it)
+  /// kSweep on pieces that are not closed spheres (Euler characteristic != 2: handles or boundaries), kAcross
+  /// on spheres: Tabu solved each kind faster from that start (docs/benchmarks.md, "Session 6").
+  kByTopology,
+};
+
+/// The order of each component (face_components' ids) for `order`: kAcross or kSweep, kByTopology resolved.
+std::vector<GreedyOrder> component_orders(const Mesh& mesh, const Topology& topo, GreedyOrder order);
+
 /// Greedy overlap-avoiding growth (ours, a start for Tabu): from each component's root, grow the net one hinge
-/// at a time, preferring hinges whose edge is most perpendicular to `direction` (Prim order on |cos|), and
-/// accept a face only where it overlaps nothing placed so far; when every candidate overlaps, take the one
-/// with the fewest overlaps. Nets of gently curved meshes come out overlap-free or nearly so. O(n log n).
-std::vector<int> greedy_tree(const Mesh& mesh, const Topology& topo, const Vec3& direction);
+/// at a time in its order (Prim order on the key), and accept a face only where it overlaps nothing placed so
+/// far; when every candidate overlaps, take the one with the fewest overlaps. Nets of gently curved meshes come
+/// out overlap-free or nearly so. `orders`: one per component, as component_orders gives. O(n log n).
+std::vector<int> greedy_tree(const Mesh& mesh, const Topology& topo, const Vec3& direction,
+                             const std::vector<GreedyOrder>& orders);
+/// The same order (kByTopology: resolved per component) on every component.
+std::vector<int> greedy_tree(const Mesh& mesh, const Topology& topo, const Vec3& direction,
+                             GreedyOrder order = GreedyOrder::kAcross);
 
 /// A spanning forest of the dual graph that prefers the edges with `preferred[e] != 0` (topology edge index),
 /// then the others, each in edge order; rooted at each component's smallest face.

@@ -71,6 +71,7 @@ class Solver {
       for (int f = 0; f < mesh.num_faces(); ++f)
         for (int k = 0; k < 3; ++k) vertex_faces_[mesh.faces[f][k]].push_back(f);
     }
+    if (opt_.start == StartTree::kGreedy) piece_order_ = component_orders(mesh, topo, opt_.greedy_order);
     on_path_.assign(mesh.num_faces(), 0);
     anc_.assign(mesh.num_faces(), 0);
     first_stamp_.assign(mesh.num_faces(), 0);
@@ -185,7 +186,7 @@ class Solver {
     if (opt_.start != StartTree::kGreedy) return steepest_edge_tree(mesh_, topo_, direction);
     // Greedy growth, unless Steepest Edge along the same direction does better (it often does on convex
     // shapes, where it is overlap-free).
-    std::vector<int> greedy = greedy_tree(mesh_, topo_, direction);
+    std::vector<int> greedy = greedy_tree(mesh_, topo_, direction, piece_order_);
     std::vector<int> steepest = steepest_edge_tree(mesh_, topo_, direction);
     reset(steepest);
     const int steepest_count = index_->total();
@@ -220,6 +221,10 @@ class Solver {
     const std::vector<int> current = tree_->parents();
     const std::vector<Corners2> current_corners = tree_->all_corners();
     const std::vector<int> counts = piece_count_;
+    if (opt_.alternate_order)
+      for (size_t c = 0; c < piece_order_.size(); ++c)
+        if (counts[c] > 0)
+          piece_order_[c] = piece_order_[c] == GreedyOrder::kSweep ? GreedyOrder::kAcross : GreedyOrder::kSweep;
     start_fresh(std::max(1, opt_.start_trials));
     std::vector<int> parent = tree_->parents();
     std::vector<int> kept;
@@ -524,6 +529,7 @@ class Solver {
   double cell_;
   long clear_after_ = 1;
   std::vector<int> component_;
+  std::vector<GreedyOrder> piece_order_;  // greedy_tree's order per piece (kGreedy)
   std::vector<std::vector<int>> comp_faces_;
   std::vector<int> all_faces_;
   std::unique_ptr<UnfoldTree> tree_;
@@ -568,6 +574,10 @@ double mean_edge_length(const Mesh& mesh) {
 TabuOptions fast_tabu_options() {
   TabuOptions o;
   o.start = StartTree::kGreedy;
+  // Sweep order on pieces with handles or boundaries, strips on spheres: torus 19 722 median 35.5 -> 8.8 s,
+  // 9 760 5.4 -> 1.9 s; alternating on restarts saves regr01.obj's seed that stalled (docs/benchmarks.md, "Session 6").
+  o.greedy_order = GreedyOrder::kByTopology;
+  o.alternate_order = true;
   o.start_trials = 1;
   o.climb_limit = 0;
   o.restart_after = 0;

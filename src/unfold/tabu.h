@@ -12,6 +12,7 @@
 #include "core/progress.h"
 #include "mesh/mesh.h"
 #include "mesh/topology.h"
+#include "unfold/initial_tree.h"
 #include "unfold/net.h"
 
 namespace flowfold {
@@ -25,6 +26,10 @@ struct TabuOptions {
   double time_limit = 60.0;      ///< seconds of wall clock; <= 0: no limit
   long max_iterations = 0;       ///< 0: no limit
   StartTree start = StartTree::kSteepestEdge;
+  GreedyOrder greedy_order = GreedyOrder::kAcross;  ///< with kGreedy
+  /// With kGreedy: each restart of a piece grows its fresh tree in the other order (kAcross <-> kSweep), so a
+  /// piece that one order makes hard gets the other (neither order is best on every piece).
+  bool alternate_order = false;
   /// Start from this tree instead (parent per face, a dual forest), e.g. the previous step's net.
   std::vector<int> start_parent;
   /// Our additions to the paper's Tabu (all off = plain Tabu as the paper describes it):

@@ -178,13 +178,35 @@ TEST_CASE("Tabu is deterministic for a seed and an iteration budget") {
   }
 }
 
+TEST_CASE("greedy_tree by topology: the sphere grows across the direction, the torus in sweep order") {
+  const Mesh two = side_by_side(make_icosphere(2), make_torus(3.0, 1.0, 16, 8), Vec3(5, 0, 0));
+  const Topology topo = build_topology(two.num_vertices(), two.faces);
+  const int sphere_faces = make_icosphere(2).num_faces();
+  Rng rng(5);
+  for (int i = 0; i < 5; ++i) {
+    const Vec3 d = random_direction(rng);
+    const std::vector<int> across = greedy_tree(two, topo, d, GreedyOrder::kAcross);
+    const std::vector<int> sweep = greedy_tree(two, topo, d, GreedyOrder::kSweep);
+    const std::vector<int> by_topology = greedy_tree(two, topo, d, GreedyOrder::kByTopology);
+    bool sphere_differs = false, torus_differs = false;  // so the check below tells the orders apart
+    for (int f = 0; f < two.num_faces(); ++f) {
+      (f < sphere_faces ? sphere_differs : torus_differs) |= across[f] != sweep[f];
+      CHECK(by_topology[f] == (f < sphere_faces ? across[f] : sweep[f]));
+    }
+    CHECK(sphere_differs);
+    CHECK(torus_differs);
+  }
+}
+
 TEST_CASE("each component is its own piece; Steepest Edge and breadth-first starts are spanning forests") {
   const Mesh two = side_by_side(make_icosphere(1), make_torus(3.0, 1.0, 10, 6), Vec3(5, 0, 0));
   const Topology topo = build_topology(two.num_vertices(), two.faces);
   Rng rng(3);
   for (int i = 0; i < 10; ++i) {
-    for (const auto& parent : {steepest_edge_tree(two, topo, random_direction(rng)), breadth_first_tree(two, topo),
-                               greedy_tree(two, topo, random_direction(rng))}) {
+    const Vec3 d = random_direction(rng);
+    for (const auto& parent : {steepest_edge_tree(two, topo, d), breadth_first_tree(two, topo),
+                               greedy_tree(two, topo, d, GreedyOrder::kAcross), greedy_tree(two, topo, d, GreedyOrder::kSweep),
+                               greedy_tree(two, topo, d, GreedyOrder::kByTopology)}) {
       const Net net = make_net(two, topo, parent);
       CHECK(net.pieces.size() == 2);
     }
