@@ -4,7 +4,7 @@
 //   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|fast-wK|fast-tK|fast-noswap|fast-across|fast-sweep|fast-noalt|fast-swap-D|fast-swapp-D|fast-ncK|fast-WK|both|all|new|order|A,B,...] [--progress]
 //                [--model FILE]... (real models instead of the generated ones)
 // K/D are numbers: fast-sK stall factor, fast-wK worsen limit, fast-tK start trials, fast-swap(p)-D swap depth,
-// fast-ncK neutral_side_limit (fast: 500), fast-WK side_limit_delta.
+// fast-ncK neutral_side_limit (fast: 500), fast-WK side_limit_delta (fast: 2; fast-W0 as before session 6).
 // Prints a Markdown table: mesh, faces, variant, successes/seeds, median seconds and iterations (successes only).
 #include <algorithm>
 #include <cctype>

@@ -596,6 +596,9 @@ TabuOptions fast_tabu_options() {
   o.stall_seconds = 2.0;
   // Torus 19 722: 3/5 -> 5/5 solved in 60 s; bumpy 20 480: 112 -> 90 s over 5 seeds (docs/benchmarks.md, "Session 5").
   o.neutral_side_limit = 500;
+  // The limit also once the move in hand adds at most 2: bumpy 20 480 18.5 -> 12.7 s, torus 19 722 10.7 -> 7.4 s
+  // (same runs, both cores busy), hand 0.17 -> 0.23 s (docs/benchmarks.md, "Session 6").
+  o.side_limit_delta = 2;
   return o;
 }
 

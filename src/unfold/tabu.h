@@ -90,8 +90,8 @@ struct TabuOptions {
   /// none improves (without neutral moves Tabu stalls: docs/benchmarks.md, "Session 5"). 0 = no limit (the paper).
   long neutral_side_limit = 0;
   /// The limit above also applies once the move in hand adds at most this many overlaps (0: neutral moves
-  /// only). Measured at 2: bumpy 20 480 1.4x faster, torus 19 722 and the hand slower (docs/benchmarks.md,
-  /// "Session 5"), so not the default.
+  /// only). At 2 (fast_tabu_options()): bumpy 20 480 1.45x faster, torus 19 722 1.4x from the sweep start,
+  /// only the hand slower (docs/benchmarks.md, "Session 6"; from the old start the torus was slower, "Session 5").
   int side_limit_delta = 0;
   ProgressCallback progress;     ///< called about 4 times a second with stage "tabu"
 };

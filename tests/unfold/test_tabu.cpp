@@ -343,3 +343,30 @@ TEST_CASE("neutral_side_limit: a limit no side reaches changes nothing; a small 
   CHECK(check.mirrored == 0);
   CHECK(check.overlaps == small.overlaps);
 }
+
+TEST_CASE("alternate_order only acts at restarts, and its nets stay valid") {
+  const Mesh mesh = make_spiky_sphere(3, 0.3, 1.0, 7);
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  TabuOptions opt = fast_options_for(2000);
+  opt.restart_factor = 0;
+  opt.restart_after = 0;
+  opt.alternate_order = false;
+  const TabuResult fixed = tabu_unfold(mesh, topo, opt);
+  opt.alternate_order = true;
+  const TabuResult alternating = tabu_unfold(mesh, topo, opt);
+  CHECK(alternating.restarts == 0);
+  CHECK(alternating.faces_placed == fixed.faces_placed);  // no restart: the same run
+  CHECK(net_to_json(mesh, alternating.net) == net_to_json(mesh, fixed.net));
+  opt.restart_after = 100;  // restarts well inside the budget
+  const TabuResult restarted = tabu_unfold(mesh, topo, opt);
+  opt.alternate_order = false;
+  const TabuResult restarted_fixed = tabu_unfold(mesh, topo, opt);
+  REQUIRE(restarted.restarts > 0);
+  CHECK(restarted.faces_placed != restarted_fixed.faces_placed);  // the restarts grew other trees
+  for (const TabuResult* r : {&restarted, &restarted_fixed}) {
+    const NetCheck check = check_net(mesh, topo, r->net);
+    CHECK(check.ok);
+    CHECK(check.mirrored == 0);
+    CHECK(check.overlaps == r->overlaps);
+  }
+}
