@@ -73,6 +73,7 @@ class Solver {
     }
     if (opt_.start == StartTree::kGreedy) piece_order_ = component_orders(mesh, topo, opt_.greedy_order);
     on_path_.assign(mesh.num_faces(), 0);
+    is_moved_.assign(mesh.num_faces(), 0);
     anc_.assign(mesh.num_faces(), 0);
     first_stamp_.assign(mesh.num_faces(), 0);
     first_pos_.assign(mesh.num_faces(), 0);
@@ -142,7 +143,9 @@ class Solver {
     }
     result.longest_stall = std::max(result.longest_stall, iterations - last_gain);  // the last stretch too
     save_if_best();
-    result.net = std::move(best_net_);
+    // Placed afresh for the pieces and parents, then given the saved corners back (bit for bit what was counted).
+    result.net = make_net(mesh_, topo_, best_parent_);
+    result.net.corners = best_corners_;
     result.overlaps = best_total_;
     result.net.overlaps = best_total_;
     result.net.method = "tabu";
@@ -169,6 +172,7 @@ class Solver {
     tree_ = std::make_unique<UnfoldTree>(mesh_, topo_, parent);
     tree_->restore_corners(kept, kept_corners);
     index_ = std::make_unique<OverlapIndex>(all_faces_, tree_->all_corners(), component_, cell_);
+    all_moved_ = true;
     tabu_.clear();
     // Overlaps per piece (pairs never cross pieces), then kept up to date move by move in iterate().
     piece_count_.assign(comp_faces_.size(), 0);
@@ -236,11 +240,29 @@ class Solver {
     if (!kept.empty()) reset(parent, kept, current_corners);
   }
 
+  // Saves the current tree as the best one when it overlaps less: its parents, and the corners of the faces that
+  // moved since the last save (copying the whole net each time was 4 % of a 20 000-face run).
   void save_if_best() {
     if (index_->total() >= best_total_) return;
     best_total_ = index_->total();
-    best_net_ = tree_->to_net(mesh_);
+    best_parent_ = tree_->parents();
+    if (all_moved_) {
+      best_corners_ = tree_->all_corners();
+      all_moved_ = false;
+    } else {
+      for (int f : moved_) best_corners_[f] = tree_->corners(f);
+    }
+    for (int f : moved_) is_moved_[f] = 0;
+    moved_.clear();
     best_piece_count_ = piece_count_;
+  }
+  void note_moved(const std::vector<int>& faces) {
+    if (all_moved_) return;
+    for (int f : faces)
+      if (!is_moved_[f]) {
+        is_moved_[f] = 1;
+        moved_.push_back(f);
+      }
   }
 
   // One Tabu step on the piece of a random overlapping face; returns that piece.
@@ -401,6 +423,7 @@ class Solver {
     } else {
       tree_->commit_split(m.k, placed_);
     }
+    note_moved(side.faces);
     tabu_.push(m.v, old_parent);
     // Only this piece's faces moved, so the change of the total is this piece's change.
     note_piece_change(piece, index_->total() - before);
@@ -551,10 +574,14 @@ class Solver {
   long faces_placed_ = 0;
   long worsening_moves_ = 0, worsening_added_ = 0;
   int worst_move_ = 0;
-  Net best_net_;
+  std::vector<int> best_parent_;        // the best tree seen (fewest overlaps) ...
+  std::vector<Corners2> best_corners_;  // ... and its corners
+  std::vector<int> moved_;              // faces whose corners changed since the last save
+  std::vector<char> is_moved_;
+  bool all_moved_ = true;               // every face's (after a reset)
   std::vector<int> piece_count_;        // overlapping pairs per piece, now
   std::vector<int> piece_best_;         // fewest per piece so far (stall rule)
-  std::vector<int> best_piece_count_;   // piece_count_ when best_net_ was saved
+  std::vector<int> best_piece_count_;   // piece_count_ when the best tree was saved
   long overlapping_piece_faces_ = 0;    // faces of the pieces with piece_count_ > 0
 };
 
