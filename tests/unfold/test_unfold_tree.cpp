@@ -32,19 +32,30 @@ void fresh_sizes(const std::vector<int>& parent, std::vector<int>& size, std::ve
   }
 }
 
-// Two pieces: a torus and a spiky sphere side by side.
-Mesh two_pieces() {
-  return side_by_side(make_torus(2.0, 0.6, 12, 6), make_spiky_sphere(2, 0.4, 1.5, 9), Vec3(6, 0, 0));
+// The fixture of the tree tests: two pieces, a torus and a spiky sphere side by side, with their topology.
+struct TwoPieces {
+  const Mesh mesh = side_by_side(make_torus(2.0, 0.6, 12, 6), make_spiky_sphere(2, 0.4, 1.5, 9), Vec3(6, 0, 0));
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  const int n = mesh.num_faces();
+  /// A Steepest Edge tree along a direction drawn from rng (the tree refers to this fixture's mesh and topology).
+  UnfoldTree steepest_tree(Rng& rng) const {
+    return UnfoldTree(mesh, topo, steepest_edge_tree(mesh, topo, random_direction(rng)));
+  }
+};
+
+// The tree's net checked as a spanning forest of dual edges, placed isometrically, hinged exactly and never
+// mirrored; a tree carries no overlap count to compare with, so none is counted.
+NetCheck check_tree_net(const Mesh& mesh, const Topology& topo, const UnfoldTree& tree) {
+  NetCheckOptions no_count;
+  no_count.count_overlaps = false;
+  return check_net(mesh, topo, tree.to_net(mesh), no_count);
 }
 
 }  // namespace
 
-TEST_CASE("subtree sizes and splits kept under reroots, moves and edge swaps equal a fresh computation") {
-  const Mesh mesh = two_pieces();
-  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-  const int n = mesh.num_faces();
+TEST_CASE_FIXTURE(TwoPieces, "subtree sizes and splits kept under reroots, moves and edge swaps equal a fresh computation") {
   Rng rng(11);
-  UnfoldTree tree(mesh, topo, steepest_edge_tree(mesh, topo, random_direction(rng)));
+  UnfoldTree tree = steepest_tree(rng);
   std::vector<int> size, root_of;
   int moves = 0, swaps = 0;
   for (int step = 0; step < 900; ++step) {
@@ -69,10 +80,7 @@ TEST_CASE("subtree sizes and splits kept under reroots, moves and edge swaps equ
       ++moves;
     }
     if (step % 20 != 0) continue;
-    // Still a spanning forest of dual edges, placed isometrically, hinged exactly and never mirrored.
-    NetCheckOptions no_count;
-    no_count.count_overlaps = false;
-    const NetCheck check = check_net(mesh, topo, tree.to_net(mesh), no_count);
+    const NetCheck check = check_tree_net(mesh, topo, tree);
     INFO((check.problems.empty() ? std::string() : check.problems.front()));
     REQUIRE(check.ok);
     fresh_sizes(tree.parents(), size, root_of);
@@ -109,14 +117,11 @@ TEST_CASE("subtree sizes and splits kept under reroots, moves and edge swaps equ
   CHECK(swaps > 150);
 }
 
-TEST_CASE("restore_corners: a tree rebuilt from the parent links takes back the corners a piece had") {
-  // Two pieces; after moves, rebuild from the parents and restore one piece: its corners are bit for bit the
-  // moved tree's, the other piece is placed afresh, and the net is still valid (same links, same lengths).
-  const Mesh mesh = two_pieces();
-  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-  const int n = mesh.num_faces();
+TEST_CASE_FIXTURE(TwoPieces, "restore_corners: a tree rebuilt from the parent links takes back the corners a piece had") {
+  // After moves, rebuild from the parents and restore one piece: its corners are bit for bit the moved tree's,
+  // the other piece is placed afresh, and the net is still valid (same links, same lengths).
   Rng rng(5);
-  UnfoldTree moved(mesh, topo, steepest_edge_tree(mesh, topo, random_direction(rng)));
+  UnfoldTree moved = steepest_tree(rng);
   for (int step = 0; step < 300; ++step) {
     moved.reroot(static_cast<int>(rng.below(n)));
     int v, k;
@@ -143,9 +148,7 @@ TEST_CASE("restore_corners: a tree rebuilt from the parent links takes back the 
     else differs_elsewhere += !same;
   }
   CHECK(differs_elsewhere > 0);  // placed afresh from the root, not copied
-  NetCheckOptions no_count;  // the tree's net carries no overlap count to compare with
-  no_count.count_overlaps = false;
-  const NetCheck check = check_net(mesh, topo, rebuilt.to_net(mesh), no_count);
+  const NetCheck check = check_tree_net(mesh, topo, rebuilt);
   INFO((check.problems.empty() ? std::string() : check.problems.front()));
   CHECK(check.ok);
   CHECK(check.mirrored == 0);
