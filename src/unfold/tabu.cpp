@@ -11,6 +11,7 @@
 
 #include "core/random.h"
 #include "unfold/initial_tree.h"
+#include "unfold/multilevel_start.h"
 #include "unfold/overlap_index.h"
 #include "unfold/placement.h"
 #include "unfold/unfold_tree.h"
@@ -188,15 +189,37 @@ class Solver {
     if (opt_.start == StartTree::kBreadthFirst) return breadth_first_tree(mesh_, topo_);
     const Vec3 direction = random_direction(rng_);
     if (opt_.start != StartTree::kGreedy) return steepest_edge_tree(mesh_, topo_, direction);
-    // Greedy growth, unless Steepest Edge along the same direction does better (it often does on convex
-    // shapes, where it is overlap-free).
-    std::vector<int> greedy = greedy_tree(mesh_, topo_, direction, piece_order_);
+    // Greedy growth (or the multilevel start on the first try), unless Steepest Edge along the same direction
+    // does better (it often does on convex shapes, where it is overlap-free).
     std::vector<int> steepest = steepest_edge_tree(mesh_, topo_, direction);
     reset(steepest);
     const int steepest_count = index_->total();
     if (steepest_count == 0) return steepest;
+    if (!started_) {
+      started_ = true;
+      std::vector<int> guided = multilevel_tree();
+      if (!guided.empty()) return guided;
+    }
+    std::vector<int> greedy = greedy_tree(mesh_, topo_, direction, piece_order_);
     reset(greedy);
     return index_->total() <= steepest_count ? greedy : steepest;
+  }
+
+  // The multilevel start where it applies (multilevel_min_faces): the whole mesh one closed sphere of that many
+  // faces. Empty otherwise, or when it fails (unfold/multilevel_start.h).
+  std::vector<int> multilevel_tree() {
+    if (opt_.multilevel_min_faces <= 0 || mesh_.num_faces() < opt_.multilevel_min_faces || comp_faces_.size() != 1)
+      return {};
+    if (component_counts(mesh_.faces, topo_, component_, 1)[0].euler() != 2) return {};
+    TabuOptions coarse = opt_;
+    coarse.start_parent.clear();
+    if (opt_.time_limit > 0) coarse.time_limit = opt_.time_limit / 4;  // the rest is left for the full mesh
+    coarse.progress = nullptr;
+    if (opt_.progress)
+      coarse.progress = [this](const std::string&, double fraction, const std::string& message) {
+        opt_.progress("tabu", fraction < 0 ? fraction : fraction / 4, "coarse level, " + message);
+      };
+    return multilevel_start_tree(mesh_, topo_, coarse);
   }
 
   // The start tree with the fewest overlaps out of `trials` (a breadth-first start is the same every time).
@@ -551,6 +574,7 @@ class Solver {
   TabuList tabu_;
   double cell_;
   long clear_after_ = 1;
+  bool started_ = false;  // a start tree was made (the multilevel start is tried for the first one only)
   std::vector<int> component_;
   std::vector<GreedyOrder> piece_order_;  // greedy_tree's order per piece (kGreedy)
   std::vector<std::vector<int>> comp_faces_;
@@ -626,6 +650,9 @@ TabuOptions fast_tabu_options() {
   // The limit also once the move in hand adds at most 2: bumpy 20 480 18.5 -> 12.7 s, torus 19 722 10.7 -> 7.4 s
   // (same runs, both cores busy), hand 0.17 -> 0.23 s (docs/benchmarks.md, "Session 6").
   o.side_limit_delta = 2;
+  // Closed spheres from 8 000 faces start from the net of a quarter-size copy: bumpy 20 480 median 16.5 -> 9.4 s
+  // over 9 seeds (docs/benchmarks.md, "Session 7"); at 5 120 faces it is about even (0.73 / 0.65 s).
+  o.multilevel_min_faces = 8000;
   return o;
 }
 

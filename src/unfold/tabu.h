@@ -30,6 +30,10 @@ struct TabuOptions {
   /// With kGreedy: each restart of a piece grows its fresh tree in the other order (kAcross <-> kSweep), so a
   /// piece that one order makes hard gets the other (neither order is best on every piece).
   bool alternate_order = false;
+  /// With kGreedy, when the whole mesh is one closed sphere (Euler characteristic 2) of at least this many faces
+  /// and Steepest Edge does not unfold it: the first start tree is the multilevel one (unfold/multilevel_start.h;
+  /// the coarse level gets a quarter of time_limit). 0 = off.
+  long multilevel_min_faces = 0;
   /// Start from this tree instead (parent per face, a dual forest), e.g. the previous step's net.
   std::vector<int> start_parent;
   /// Our additions to the paper's Tabu (all off = plain Tabu as the paper describes it):
