@@ -92,6 +92,7 @@ class Solver {
       start_fresh(std::max(1, opt_.start_trials));
     }
     result.initial_overlaps = index_->total();
+    result.multilevel = multilevel_;
     best_total_ = INT_MAX;
     long iterations = 0, since_best = 0;
     int run_best = index_->total();
@@ -198,7 +199,10 @@ class Solver {
     if (!started_) {
       started_ = true;
       std::vector<int> guided = multilevel_tree();
-      if (!guided.empty()) return guided;
+      if (!guided.empty()) {
+        multilevel_ = true;
+        return guided;
+      }
     }
     std::vector<int> greedy = greedy_tree(mesh_, topo_, direction, piece_order_);
     reset(greedy);
@@ -574,7 +578,8 @@ class Solver {
   TabuList tabu_;
   double cell_;
   long clear_after_ = 1;
-  bool started_ = false;  // a start tree was made (the multilevel start is tried for the first one only)
+  bool started_ = false;     // a start tree was made (the multilevel start is tried for the first one only)
+  bool multilevel_ = false;  // the first start tree is the multilevel one
   std::vector<int> component_;
   std::vector<GreedyOrder> piece_order_;  // greedy_tree's order per piece (kGreedy)
   std::vector<std::vector<int>> comp_faces_;

@@ -110,6 +110,7 @@ struct TabuResult {
   double seconds = 0.0;
   int restarts = 0;
   int initial_overlaps = 0;      ///< of the start tree that was used
+  bool multilevel = false;       ///< the first start tree was the multilevel one (multilevel_min_faces)
   long faces_placed = 0;         ///< faces placed while evaluating candidate moves (the main cost; exact)
   long worsening_moves = 0;      ///< moves made that added overlaps (no improving move was found)
   long swaps = 0;                ///< edge swaps made (swap_moves)
