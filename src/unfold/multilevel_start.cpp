@@ -23,4 +23,27 @@ std::vector<int> multilevel_start_tree(const Mesh& mesh, const Topology& topo, c
   return guided_tree(mesh, topo, coarse, coarse_net.net.corners, nearest_coarse_faces(mesh, coarse));
 }
 
+std::vector<int> multilevel_piece_tree(const Mesh& mesh, const std::vector<int>& faces, const TabuOptions& coarse_options) {
+  Mesh piece;
+  std::vector<int> vertex(mesh.num_vertices(), -1);
+  for (int f : faces) {
+    int c[3];
+    for (int k = 0; k < 3; ++k) {
+      int& v = vertex[mesh.faces[f][k]];
+      if (v < 0) {
+        v = piece.num_vertices();
+        piece.positions.push_back(mesh.corner(f, k));
+      }
+      c[k] = v;
+    }
+    piece.add_face(c[0], c[1], c[2]);
+  }
+  piece.source_path = mesh.source_path;
+  const std::vector<int> parent = multilevel_start_tree(piece, build_topology(piece.num_vertices(), piece.faces), coarse_options);
+  if (parent.empty()) return {};
+  std::vector<int> out(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) out[i] = parent[i] < 0 ? -1 : faces[parent[i]];
+  return out;
+}
+
 }  // namespace flowfold

@@ -196,34 +196,48 @@ class Solver {
     reset(steepest);
     const int steepest_count = index_->total();
     if (steepest_count == 0) return steepest;
+    std::vector<int> greedy = greedy_tree(mesh_, topo_, direction, piece_order_);
     if (!started_) {
       started_ = true;
-      std::vector<int> guided = multilevel_tree();
-      if (!guided.empty()) {
+      // The pieces the multilevel start suits take its trees (whatever their counts), the others greedy growth.
+      if (multilevel_pieces(greedy)) {
         multilevel_ = true;
-        return guided;
+        return greedy;
       }
     }
-    std::vector<int> greedy = greedy_tree(mesh_, topo_, direction, piece_order_);
     reset(greedy);
     return index_->total() <= steepest_count ? greedy : steepest;
   }
 
-  // The multilevel start where it applies (multilevel_min_faces): the whole mesh one closed sphere of that many
-  // faces. Empty otherwise, or when it fails (unfold/multilevel_start.h).
-  std::vector<int> multilevel_tree() {
-    if (opt_.multilevel_min_faces <= 0 || mesh_.num_faces() < opt_.multilevel_min_faces || comp_faces_.size() != 1)
-      return {};
-    if (component_counts(mesh_.faces, topo_, component_, 1)[0].euler() != 2) return {};
+  // Gives the multilevel start's tree (unfold/multilevel_start.h) to every piece of `parent` it suits: closed
+  // spheres of at least multilevel_min_faces faces that still overlap in the tree the index holds (Steepest
+  // Edge's). Returns whether any piece took one. Each coarse level gets a quarter of time_limit, shared out.
+  bool multilevel_pieces(std::vector<int>& parent) {
+    if (opt_.multilevel_min_faces <= 0) return false;
+    const std::vector<ComponentCounts> counts =
+        component_counts(mesh_.faces, topo_, component_, static_cast<int>(comp_faces_.size()));
+    std::vector<int> suited;
+    for (size_t c = 0; c < comp_faces_.size(); ++c)
+      if (static_cast<long>(comp_faces_[c].size()) >= opt_.multilevel_min_faces && counts[c].euler() == 2 &&
+          piece_count_[c] > 0)
+        suited.push_back(static_cast<int>(c));
     TabuOptions coarse = opt_;
     coarse.start_parent.clear();
-    if (opt_.time_limit > 0) coarse.time_limit = opt_.time_limit / 4;  // the rest is left for the full mesh
+    if (opt_.time_limit > 0) coarse.time_limit = opt_.time_limit / 4 / std::max<size_t>(1, suited.size());
     coarse.progress = nullptr;
     if (opt_.progress)
       coarse.progress = [this](const std::string&, double fraction, const std::string& message) {
         opt_.progress("tabu", fraction < 0 ? fraction : fraction / 4, "coarse level, " + message);
       };
-    return multilevel_start_tree(mesh_, topo_, coarse);
+    bool any = false;
+    for (int c : suited) {
+      const std::vector<int>& faces = comp_faces_[c];
+      const std::vector<int> tree = multilevel_piece_tree(mesh_, faces, coarse);
+      if (tree.empty()) continue;
+      for (size_t i = 0; i < faces.size(); ++i) parent[faces[i]] = tree[i];
+      any = true;
+    }
+    return any;
   }
 
   // The start tree with the fewest overlaps out of `trials` (a breadth-first start is the same every time).

@@ -30,9 +30,9 @@ struct TabuOptions {
   /// With kGreedy: each restart of a piece grows its fresh tree in the other order (kAcross <-> kSweep), so a
   /// piece that one order makes hard gets the other (neither order is best on every piece).
   bool alternate_order = false;
-  /// With kGreedy, when the whole mesh is one closed sphere (Euler characteristic 2) of at least this many faces
-  /// and Steepest Edge does not unfold it: the first start tree is the multilevel one (unfold/multilevel_start.h;
-  /// the coarse level gets a quarter of time_limit). 0 = off.
+  /// With kGreedy, in the first start tree: each piece that is a closed sphere (Euler characteristic 2) of at least
+  /// this many faces, and that Steepest Edge does not unfold, takes the multilevel start's tree
+  /// (unfold/multilevel_start.h; the coarse levels share a quarter of time_limit). 0 = off.
   long multilevel_min_faces = 0;
   /// Start from this tree instead (parent per face, a dual forest), e.g. the previous step's net.
   std::vector<int> start_parent;
@@ -110,7 +110,7 @@ struct TabuResult {
   double seconds = 0.0;
   int restarts = 0;
   int initial_overlaps = 0;      ///< of the start tree that was used
-  bool multilevel = false;       ///< the first start tree was the multilevel one (multilevel_min_faces)
+  bool multilevel = false;       ///< some piece's first start tree was the multilevel one (multilevel_min_faces)
   long faces_placed = 0;         ///< faces placed while evaluating candidate moves (the main cost; exact)
   long worsening_moves = 0;      ///< moves made that added overlaps (no improving move was found)
   long swaps = 0;                ///< edge swaps made (swap_moves)

@@ -152,3 +152,38 @@ TEST_CASE("the multilevel start: taken on a large closed sphere only, its nets v
   CHECK_FALSE(convex.multilevel);
   CHECK(convex.overlap_free);
 }
+
+TEST_CASE("the multilevel start per piece: a large sphere beside a torus takes it, the torus does not") {
+  Mesh two = make_torus(2.0, 0.7, 12, 6);  // faces 0..143: the torus
+  const int torus_faces = two.num_faces();
+  const Mesh sphere = make_bumpy_sphere(3, 0.35, 6.0);
+  const int offset = two.num_vertices();
+  for (const Vec3& p : sphere.positions) two.positions.push_back(p + Vec3(10.0, 0.0, 0.0));
+  for (const Triangle& t : sphere.faces) two.add_face(t[0] + offset, t[1] + offset, t[2] + offset);
+  const Topology topo = build_topology(two.num_vertices(), two.faces);
+
+  std::vector<int> sphere_faces;
+  for (int f = torus_faces; f < two.num_faces(); ++f) sphere_faces.push_back(f);
+  const std::vector<int> piece = multilevel_piece_tree(two, sphere_faces, counted_options(20000));
+  REQUIRE(piece.size() == sphere_faces.size());
+  int roots = 0;
+  for (size_t i = 0; i < piece.size(); ++i) {
+    if (piece[i] < 0) {
+      ++roots;
+      continue;
+    }
+    CHECK(piece[i] >= torus_faces);  // mesh face indices of the sphere
+    CHECK(shared_edge(topo, sphere_faces[i], piece[i]) >= 0);
+  }
+  CHECK(roots == 1);
+
+  TabuOptions opt = counted_options(20000);
+  opt.multilevel_min_faces = 1000;
+  const TabuResult r = tabu_unfold(two, topo, opt);
+  CHECK(r.multilevel);
+  CHECK(r.net.pieces.size() == 2);
+  const NetCheck check = check_net(two, topo, r.net);
+  CHECK(check.ok);
+  CHECK(check.overlaps == r.overlaps);
+  CHECK(r.overlap_free);
+}
