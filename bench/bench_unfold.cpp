@@ -1,7 +1,7 @@
 // Benchmark of Tabu Unfolding (not a timed test): generated meshes at several sizes, several seeds, plain
 // Tabu (the paper's) against our defaults (fast_tabu_options) in the same run. Every reported success is a
 // net verified by check_net (brute-force overlap count, lengths, orientation, hinges).
-//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|fast-wK|fast-tK|fast-noswap|fast-across|fast-sweep|fast-noalt|fast-noml|fast-mlK|fast-swap-D|fast-swapp-D|fast-ncK|fast-WK|both|all|new|order|A,B,...] [--progress]
+//   bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh icosphere|bumpy|spiky|torus|hand|genus4] [--faces N] [--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|fast-wK|fast-tK|fast-noswap|fast-across|fast-sweep|fast-noalt|fast-noml|fast-mlK|fast-nofp|fast-fpK|fast-swap-D|fast-swapp-D|fast-ncK|fast-WK|both|all|new|order|A,B,...] [--progress]
 //                [--model FILE]... (real models instead of the generated ones)
 // K/D are numbers: fast-sK stall factor, fast-wK worsen limit, fast-tK start trials, fast-swap(p)-D swap depth,
 // fast-ncK neutral_side_limit (fast: 500), fast-WK side_limit_delta (fast: 2; fast-W0 as before session 6).
@@ -92,6 +92,8 @@ void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (variant == "fast-across" || variant == "fast-sweep" || variant == "fast-noalt" || variant == "fast-noml")
     opt.multilevel_min_faces = 0;
   if (numbered(variant, "fast-ml", k)) opt.multilevel_min_faces = k;
+  if (variant == "fast-nofp") opt.first_pass_delta = -1;
+  if (numbered(variant, "fast-fp", k)) opt.first_pass_delta = static_cast<int>(k);
   if (variant == "fast-across") opt.greedy_order = GreedyOrder::kAcross;  // fast before session 6
   if (variant == "fast-sweep") opt.greedy_order = GreedyOrder::kSweep;
   if (numbered(variant, "fast-W", k)) opt.side_limit_delta = static_cast<int>(k);
@@ -165,7 +167,7 @@ int main(int argc, char** argv) {
                               : std::vector<std::string>{v};
     } else {
       std::fprintf(stderr, "usage: bench_unfold [--quick] [--seeds N] [--time-limit S] [--mesh NAME] [--faces N] "
-                           "[--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|fast-wK|fast-tK|fast-noswap|fast-across|fast-sweep|fast-noalt|fast-noml|fast-mlK|fast-swap-D|fast-swapp-D|fast-ncK|fast-WK|both|all|new|order|A,B,...] [--progress] [--model FILE]...\n");
+                           "[--variant plain|fast|fast-bottom-up|fast-v1|fast-v2|plain-order|fast-nostall|fast-nofan|fast-norestart|fast-sK|fast-wK|fast-tK|fast-noswap|fast-across|fast-sweep|fast-noalt|fast-noml|fast-mlK|fast-nofp|fast-fpK|fast-swap-D|fast-swapp-D|fast-ncK|fast-WK|both|all|new|order|A,B,...] [--progress] [--model FILE]...\n");
       return 2;
     }
   }

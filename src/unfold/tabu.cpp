@@ -331,13 +331,17 @@ class Solver {
     split_v_ = -1;  // the tree was rerooted
     Move best;
     int blocked = 0;
-    for (size_t i = 0; i < candidates_.size(); ++i) {
-      const Candidate& cand = candidates_[opt_.cheap_first ? keyed_[i][2] : static_cast<int>(i)];
-      // With a neutral (or mild, side_limit_delta) move in hand, only sides up to neutral_side_limit are split.
-      if (opt_.neutral_side_limit > 0 && best.delta <= opt_.side_limit_delta &&
-          tree_->split_size(cand.v) > opt_.neutral_side_limit)
-        continue;
-      if (cand.x >= 0 ? try_swap(cand, best) : try_node(cand, best, blocked)) break;  // the first move that lowers the count
+    if (opt_.first_pass_delta >= 0) {  // first only the moves that add at most first_pass_delta
+      pass_cap_ = opt_.first_pass_delta;
+      cut_off_ = false;
+      search_candidates(best, blocked);
+      pass_cap_ = INT_MAX;
+      if (best.v < 0 && cut_off_) {  // else the second pass would find nothing either
+        blocked = 0;
+        search_candidates(best, blocked);
+      }
+    } else {
+      search_candidates(best, blocked);
     }
     if (best.v < 0) {
       if (blocked > 0) tabu_.clear();  // every move was tabu
@@ -367,6 +371,18 @@ class Solver {
     int k = -1;
     bool off_path = false;  // a fan face or a swap: improving moves only
   };
+
+  // Tries the candidates in order until the first move that lowers the count; the best move found goes to `best`.
+  void search_candidates(Move& best, int& blocked) {
+    for (size_t i = 0; i < candidates_.size(); ++i) {
+      const Candidate& cand = candidates_[opt_.cheap_first ? keyed_[i][2] : static_cast<int>(i)];
+      // With a neutral (or mild, side_limit_delta) move in hand, only sides up to neutral_side_limit are split.
+      if (opt_.neutral_side_limit > 0 && best.delta <= opt_.side_limit_delta &&
+          tree_->split_size(cand.v) > opt_.neutral_side_limit)
+        continue;
+      if (cand.x >= 0 ? try_swap(cand, best) : try_node(cand, best, blocked)) break;  // the first move that lowers the count
+    }
+  }
 
   // Splits at v, unless the last split was at v (the candidates of one face come one after the other).
   void split_at(int v) {
@@ -440,8 +456,10 @@ class Solver {
       const int k = edges[i];
       const int bound = to_beat();
       // Stop placing as soon as the move cannot beat the best one.
-      const long stop_above = bound == INT_MAX ? LONG_MAX : static_cast<long>(old_cross) + bound - 1;
+      const long uncapped = bound == INT_MAX ? LONG_MAX : static_cast<long>(old_cross) + bound - 1;
+      const long stop_above = pass_cap_ == INT_MAX ? uncapped : std::min(uncapped, static_cast<long>(old_cross) + pass_cap_);
       const long count = count_placed(stop_above, [&](auto&& visit) { tree_->place_split_until(k, placed_, visit); });
+      if (count > stop_above && stop_above < uncapped) cut_off_ = true;  // a second pass could find this move
       const int delta = count > stop_above ? INT_MAX : static_cast<int>(count) - old_cross;
       if (delta < best.delta) best = {delta, v, k, -1};
     }
@@ -607,6 +625,8 @@ class Solver {
   std::vector<std::array<int, 3>> keyed_;      // cheap_first's sort keys
   std::vector<unsigned> first_stamp_;           // path_stamp_: first_pos_ holds the face's first candidate
   std::vector<int> first_pos_;
+  int pass_cap_ = INT_MAX;                      // the first pass's cut-off (first_pass_delta), else INT_MAX
+  bool cut_off_ = false;                        // the first pass cut a move off
   int split_v_ = -1, split_cross_ = 0;          // the last split's face (split_at), its overlaps across (-1: not counted)
   std::vector<Candidate> candidates_;           // in the order collected; keyed_[i][2] is the i-th to try
   std::vector<unsigned> anc_;                   // anc_stamp_ / + 1: passed by the walk up from x / y
@@ -672,6 +692,8 @@ TabuOptions fast_tabu_options() {
   // Closed spheres from 8 000 faces start from the net of a quarter-size copy: bumpy 20 480 median 16.5 -> 9.4 s
   // over 9 seeds (docs/benchmarks.md, "Session 7"); at 5 120 faces it is about even (0.73 / 0.65 s).
   o.multilevel_min_faces = 8000;
+  // The same moves with fewer faces placed at 20 000 faces: bumpy 20 480 393 -> 337 per iteration, 6 % faster.
+  o.first_pass_delta = 5;
   return o;
 }
 

@@ -97,6 +97,12 @@ struct TabuOptions {
   /// only). At 2 (fast_tabu_options()): bumpy 20 480 1.45x faster, torus 19 722 1.4x from the sweep start,
   /// only the hand slower (docs/benchmarks.md, "Session 6"; from the old start the torus was slower, "Session 5").
   int side_limit_delta = 0;
+  /// Search the candidates first for a move that adds at most this many overlaps, cutting off each side's
+  /// placement once it is beyond that; only when there is none, search again without the cut-off. From
+  /// side_limit_delta up it picks the same moves as one search (same iterations and nets). The second passes
+  /// cost more than the cut-offs save below ~5 000 faces (a few %), less above: bumpy 20 480 14 % fewer faces
+  /// placed, 6 % faster (docs/benchmarks.md, "Session 7"). < 0: one search (the paper).
+  int first_pass_delta = -1;
   ProgressCallback progress;     ///< called about 4 times a second with stage "tabu"
 };
 

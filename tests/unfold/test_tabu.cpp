@@ -370,3 +370,22 @@ TEST_CASE("alternate_order only acts at restarts, and its nets stay valid") {
     CHECK(check.overlaps == r->overlaps);
   }
 }
+
+TEST_CASE("first_pass_delta from side_limit_delta up: the same moves as one search") {
+  for (const Mesh& mesh : {make_spiky_sphere(3, 0.3, 1.0, 7), make_bumpy_sphere(3, 0.35, 6.0), make_torus(2.0, 0.7, 40, 16)}) {
+    const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+    TabuOptions opt = fast_options_for(1500);
+    opt.first_pass_delta = -1;
+    const TabuResult one = tabu_unfold(mesh, topo, opt);
+    for (int delta : {opt.side_limit_delta, opt.side_limit_delta + 3, 1000}) {
+      opt.first_pass_delta = delta;
+      const TabuResult two = tabu_unfold(mesh, topo, opt);
+      INFO("first_pass_delta ", delta);
+      CHECK(two.iterations == one.iterations);
+      CHECK(two.worsening_added == one.worsening_added);
+      CHECK(net_to_json(mesh, two.net) == net_to_json(mesh, one.net));
+      // The work differs (cut-off placements, second passes): fewer faces at 20 000 faces, a few % more here.
+      if (delta == opt.side_limit_delta) CHECK(two.faces_placed != one.faces_placed);
+    }
+  }
+}
