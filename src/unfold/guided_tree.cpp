@@ -24,7 +24,7 @@ Vec3 nearest_barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d00 = ab.dot(ab), d01 = ab.dot(ac), d11 = ac.dot(ac), d20 = ap.dot(ab), d21 = ap.dot(ac);
   const double den = d00 * d11 - d01 * d01;
-  if (den > 1e-300 * (d00 * d11 + 1e-300)) {
+  if (den > 1e-14 * d00 * d11) {  // not (nearly) degenerate
     const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
     if (v >= 0.0 && w >= 0.0 && v + w <= 1.0) return {1.0 - v - w, v, w};
   }

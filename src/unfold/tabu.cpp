@@ -611,7 +611,7 @@ class Solver {
   double cell_;
   long clear_after_ = 1;
   bool started_ = false;     // a start tree was made (the multilevel start is tried for the first one only)
-  bool multilevel_ = false;  // the first start tree is the multilevel one
+  bool multilevel_ = false;  // some piece's first start tree is the multilevel one
   std::vector<int> component_;
   std::vector<GreedyOrder> piece_order_;  // greedy_tree's order per piece (kGreedy)
   std::vector<std::vector<int>> comp_faces_;
