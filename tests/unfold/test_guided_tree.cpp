@@ -2,6 +2,8 @@
 
 #include "mesh/decimate.h"
 #include "mesh/generators.h"
+#include "mesh/load.h"
+#include "mesh/validate.h"
 #include "mesh/topology.h"
 #include "unfold/guided_tree.h"
 #include "unfold/hard_meshes.h"
@@ -11,6 +13,7 @@
 #include "unfold/overlap_index.h"
 #include "unfold/placement.h"
 #include "unfold/tabu.h"
+#include "support/test_models.h"
 
 using namespace flowfold;
 
@@ -186,4 +189,24 @@ TEST_CASE("the multilevel start per piece: a large sphere beside a torus takes i
   CHECK(check.ok);
   CHECK(check.overlaps == r.overlaps);
   CHECK(r.overlap_free);
+}
+
+TEST_CASE("the multilevel start on a scanned model: the Stanford bunny (when FLOWFOLD_TEST_MODELS is set)") {
+  const std::string path = test::fetched_model("bunny/bunny.obj");
+  if (path.empty()) {
+    MESSAGE("FLOWFOLD_TEST_MODELS not set or without the bunny: skipped");
+    return;
+  }
+  Mesh mesh = load_mesh(path);
+  REQUIRE(validate_mesh(mesh, {}).unfoldable());
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);  // one closed sphere of 3 674 faces
+  TabuOptions opt = counted_options(40000);
+  opt.multilevel_min_faces = 3000;
+  const TabuResult r = tabu_unfold(mesh, topo, opt);
+  CHECK(r.multilevel);
+  REQUIRE(r.overlap_free);
+  const NetCheck check = check_net(mesh, topo, r.net);
+  CHECK(check.ok);
+  CHECK(check.overlaps == 0);
+  CHECK(check.mirrored == 0);
 }
