@@ -45,6 +45,20 @@ TabuOptions counted_options(long max_iterations) {
   return opt;
 }
 
+// Tabu with the multilevel start from min_faces: it is taken, and the net is overlap-free, checked by brute force.
+TabuResult solved_with_multilevel(const Mesh& mesh, const Topology& topo, long min_faces, long max_iterations) {
+  TabuOptions opt = counted_options(max_iterations);
+  opt.multilevel_min_faces = min_faces;
+  const TabuResult r = tabu_unfold(mesh, topo, opt);
+  CHECK(r.multilevel);
+  CHECK(r.overlap_free);
+  const NetCheck check = check_net(mesh, topo, r.net);
+  CHECK(check.ok);
+  CHECK(check.overlaps == 0);
+  CHECK(check.mirrored == 0);
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("nearest_coarse_faces maps a mesh onto itself face for face") {
@@ -128,14 +142,9 @@ TEST_CASE("guided_tree grows one tree per component") {
 TEST_CASE("the multilevel start: taken on a large closed sphere only, its nets valid and repeatable") {
   const Mesh bumpy = make_bumpy_sphere(3, 0.35, 6.0);  // 1 280 faces
   const Topology topo = build_topology(bumpy.num_vertices(), bumpy.faces);
+  const TabuResult a = solved_with_multilevel(bumpy, topo, 1000, 20000);
   TabuOptions opt = counted_options(20000);
   opt.multilevel_min_faces = 1000;
-  const TabuResult a = tabu_unfold(bumpy, topo, opt);
-  CHECK(a.multilevel);
-  CHECK(a.overlap_free);
-  const NetCheck check = check_net(bumpy, topo, a.net);
-  CHECK(check.ok);
-  CHECK(check.overlaps == 0);
   const TabuResult b = tabu_unfold(bumpy, topo, opt);
   CHECK(net_to_json(bumpy, a.net) == net_to_json(bumpy, b.net));
   CHECK(a.iterations == b.iterations);
@@ -180,15 +189,7 @@ TEST_CASE("the multilevel start per piece: a large sphere beside a torus takes i
   }
   CHECK(roots == 1);
 
-  TabuOptions opt = counted_options(20000);
-  opt.multilevel_min_faces = 1000;
-  const TabuResult r = tabu_unfold(two, topo, opt);
-  CHECK(r.multilevel);
-  CHECK(r.net.pieces.size() == 2);
-  const NetCheck check = check_net(two, topo, r.net);
-  CHECK(check.ok);
-  CHECK(check.overlaps == r.overlaps);
-  CHECK(r.overlap_free);
+  CHECK(solved_with_multilevel(two, topo, 1000, 20000).net.pieces.size() == 2);
 }
 
 TEST_CASE("the multilevel start on a scanned model: the Stanford bunny (when FLOWFOLD_TEST_MODELS is set)") {
@@ -200,13 +201,5 @@ TEST_CASE("the multilevel start on a scanned model: the Stanford bunny (when FLO
   Mesh mesh = load_mesh(path);
   REQUIRE(validate_mesh(mesh, {}).unfoldable());
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);  // one closed sphere of 3 674 faces
-  TabuOptions opt = counted_options(40000);
-  opt.multilevel_min_faces = 3000;
-  const TabuResult r = tabu_unfold(mesh, topo, opt);
-  CHECK(r.multilevel);
-  REQUIRE(r.overlap_free);
-  const NetCheck check = check_net(mesh, topo, r.net);
-  CHECK(check.ok);
-  CHECK(check.overlaps == 0);
-  CHECK(check.mirrored == 0);
+  solved_with_multilevel(mesh, topo, 3000, 40000);
 }
