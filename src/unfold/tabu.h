@@ -5,7 +5,8 @@
 //
 // Reproducibility: same mesh + options → same result whenever the run stops by success or by
 // max_iterations. The clock is only read to stop, so a run cut off by time_limit is the same as the
-// max_iterations run with the iteration count it reached (which depends on the machine).
+// max_iterations run with the iteration count it reached (which depends on the machine). The multilevel
+// start's coarse run follows the same rule (it stops by success, its max_iterations or its share of the time).
 #include <cstdint>
 #include <vector>
 
@@ -98,7 +99,7 @@ struct TabuOptions {
   /// only the hand slower (docs/benchmarks.md, "Session 6"; from the old start the torus was slower, "Session 5").
   int side_limit_delta = 0;
   /// Search the candidates first for a move that adds at most this many overlaps, cutting off each side's
-  /// placement once it is beyond that; only when there is none, search again without the cut-off. From
+  /// placement once it is beyond that; only when there is none and some move was cut off, search again in full. From
   /// side_limit_delta up it picks the same moves as one search (same iterations and nets). The second passes
   /// cost more than the cut-offs save below ~5 000 faces (a few %), less above: bumpy 20 480 14 % fewer faces
   /// placed, 6 % faster (docs/benchmarks.md, "Session 7"). < 0: one search (the paper).
