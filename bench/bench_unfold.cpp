@@ -87,10 +87,12 @@ void apply_variant(const std::string& variant, TabuOptions& opt) {
   if (numbered(variant, "fast-t", k)) opt.start_trials = static_cast<int>(k);
   if (variant == "fast-steepest") opt.start = StartTree::kSteepestEdge;
   if (variant == "fast-noswap") opt.swap_moves = false;
-  if (variant == "fast-across" || variant == "fast-sweep" || variant == "fast-noalt") opt.alternate_order = false;
   // The greedy orders are measured as they grow (fast-across is fast before session 6): no multilevel start.
-  if (variant == "fast-across" || variant == "fast-sweep" || variant == "fast-noalt" || variant == "fast-noml")
+  if (variant == "fast-across" || variant == "fast-sweep" || variant == "fast-noalt") {
+    opt.alternate_order = false;
     opt.multilevel_min_faces = 0;
+  }
+  if (variant == "fast-noml") opt.multilevel_min_faces = 0;
   if (numbered(variant, "fast-ml", k)) opt.multilevel_min_faces = k;
   if (variant == "fast-nofp") opt.first_pass_delta = -1;
   if (numbered(variant, "fast-fp", k)) opt.first_pass_delta = static_cast<int>(k);

@@ -20,6 +20,17 @@ BoundingBox bounding_box(const std::vector<Vec3>& positions) {
   return box;
 }
 
+double mean_edge_length(const Mesh& mesh) {
+  double sum = 0.0;
+  long n = 0;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      sum += (mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k)).norm();
+      ++n;
+    }
+  return n > 0 ? sum / n : 0.0;
+}
+
 Vec3 face_area_vector(const std::vector<Vec3>& positions, const Triangle& t) {
   return (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]);
 }

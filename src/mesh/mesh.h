@@ -65,6 +65,9 @@ struct BoundingBox {
 };
 BoundingBox bounding_box(const std::vector<Vec3>& positions);
 
+/// Mean 3D edge length over the faces' edges (each edge once per face using it); 0 without faces.
+double mean_edge_length(const Mesh& mesh);
+
 /// Twice the signed area vector (cross product of two edges) of face f with the given positions.
 Vec3 face_area_vector(const std::vector<Vec3>& positions, const Triangle& t);
 double face_area(const std::vector<Vec3>& positions, const Triangle& t);

@@ -51,10 +51,7 @@ Vec3 nearest_point(const Mesh& mesh, int f, const Vec3& p) {
 class CentroidGrid {
  public:
   explicit CentroidGrid(const Mesh& coarse) {
-    double sum = 0.0;
-    for (int f = 0; f < coarse.num_faces(); ++f)
-      for (int k = 0; k < 3; ++k) sum += (coarse.corner(f, (k + 1) % 3) - coarse.corner(f, k)).norm();
-    cell_ = 1.5 * sum / (3.0 * coarse.num_faces());
+    cell_ = 1.5 * mean_edge_length(coarse);
     if (!(cell_ > 0.0) || !std::isfinite(cell_)) cell_ = 1.0;
     lo_.fill(INT64_MAX);
     hi_.fill(INT64_MIN);

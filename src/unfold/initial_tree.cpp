@@ -89,10 +89,7 @@ std::vector<int> greedy_tree(const Mesh& mesh, const Topology& topo, const Vec3&
   const int num_components = face_components(topo, component);
   if (static_cast<int>(orders.size()) != num_components)
     throw std::invalid_argument("greedy_tree: one order per component expected");
-  double cell = 0.0;
-  for (int f = 0; f < n; ++f)
-    for (int k = 0; k < 3; ++k) cell += (mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k)).norm();
-  cell = n > 0 ? cell / (3.0 * n) : 1.0;
+  double cell = mean_edge_length(mesh);
   if (!(cell > 0.0) || !std::isfinite(cell)) cell = 1.0;
   std::vector<Corners2> corners(n, Corners2{Vec2::Zero(), Vec2::Zero(), Vec2::Zero()});
   OverlapIndex index({}, corners, component, cell);

@@ -650,17 +650,6 @@ class Solver {
 
 }  // namespace
 
-double mean_edge_length(const Mesh& mesh) {
-  double sum = 0.0;
-  long n = 0;
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      sum += (mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k)).norm();
-      ++n;
-    }
-  return n > 0 ? sum / n : 0.0;
-}
-
 TabuOptions fast_tabu_options() {
   TabuOptions o;
   o.start = StartTree::kGreedy;

@@ -133,7 +133,4 @@ struct TabuResult {
 /// \pre topo = build_topology(mesh); faces consistently oriented. \throw std::invalid_argument for a bad start_parent.
 TabuResult tabu_unfold(const Mesh& mesh, const Topology& topo, const TabuOptions& options);
 
-/// Mean 3D edge length over the faces' edges (the overlap grid's cell size).
-double mean_edge_length(const Mesh& mesh);
-
 }  // namespace flowfold
