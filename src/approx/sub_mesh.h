@@ -1,23 +1,14 @@
 #pragma once
-// One piece of a mesh as a mesh of its own, and its net written back into the whole mesh's net: lets the
-// approximation routes work on the pieces Tabu could not unfold while the others keep their exact nets.
+// A piece's net cut out of the whole mesh's net and written back into it (the piece as a mesh of its own:
+// mesh/sub_mesh.h): lets the approximation routes work on the pieces Tabu could not unfold while the others
+// keep their exact nets.
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "mesh/sub_mesh.h"
 #include "unfold/net.h"
 
 namespace flowfold {
-
-/// Some faces of a mesh as a mesh: faces in increasing index of the whole mesh, vertices likewise (so the
-/// sub-mesh of all faces of a mesh without unused vertices is the mesh itself). Face data (face_id,
-/// face_polygon, face_material, corner_uv) and the materials come along.
-struct SubMesh {
-  Mesh mesh;
-  std::vector<int> vertex;  ///< sub-mesh vertex -> whole-mesh vertex
-  std::vector<int> face;    ///< sub-mesh face -> whole-mesh face
-};
-
-SubMesh extract_faces(const Mesh& mesh, std::vector<int> faces);
 
 /// The part of `net` (a net of the whole mesh) on the sub-mesh's faces, as a one-piece net of the sub-mesh
 /// rooted where `net` roots the piece. \pre the sub-mesh's faces are one piece of `net`.

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "mesh/decimate.h"
+#include "mesh/sub_mesh.h"
 #include "unfold/guided_tree.h"
 
 namespace flowfold {
@@ -24,25 +25,12 @@ std::vector<int> multilevel_start_tree(const Mesh& mesh, const Topology& topo, c
 }
 
 std::vector<int> multilevel_piece_tree(const Mesh& mesh, const std::vector<int>& faces, const TabuOptions& coarse_options) {
-  Mesh piece;
-  std::vector<int> vertex(mesh.num_vertices(), -1);
-  for (int f : faces) {
-    int c[3];
-    for (int k = 0; k < 3; ++k) {
-      int& v = vertex[mesh.faces[f][k]];
-      if (v < 0) {
-        v = piece.num_vertices();
-        piece.positions.push_back(mesh.corner(f, k));
-      }
-      c[k] = v;
-    }
-    piece.add_face(c[0], c[1], c[2]);
-  }
-  piece.source_path = mesh.source_path;
-  const std::vector<int> parent = multilevel_start_tree(piece, build_topology(piece.num_vertices(), piece.faces), coarse_options);
+  const SubMesh piece = extract_faces(mesh, faces);
+  const Mesh& m = piece.mesh;
+  const std::vector<int> parent = multilevel_start_tree(m, build_topology(m.num_vertices(), m.faces), coarse_options);
   if (parent.empty()) return {};
-  std::vector<int> out(faces.size());
-  for (size_t i = 0; i < faces.size(); ++i) out[i] = parent[i] < 0 ? -1 : faces[parent[i]];
+  std::vector<int> out(m.num_faces());
+  for (int f = 0; f < m.num_faces(); ++f) out[f] = parent[f] < 0 ? -1 : piece.face[parent[f]];
   return out;
 }
 

@@ -17,8 +17,9 @@ namespace flowfold {
 /// \pre mesh manifold and consistently oriented, topo = build_topology(mesh).
 std::vector<int> multilevel_start_tree(const Mesh& mesh, const Topology& topo, const TabuOptions& coarse_options);
 
-/// multilevel_start_tree for one piece: `faces` (one connected component of `mesh`) taken out as a mesh of
-/// their own. Returns the parent of each of `faces` (mesh face indices, -1 at the root), or empty as above.
+/// multilevel_start_tree for one piece: `faces` (one connected component of `mesh`, in increasing order) taken
+/// out as a mesh of their own (extract_faces). Returns the parent of each of `faces` (mesh face indices, -1 at
+/// the root), or empty as above.
 std::vector<int> multilevel_piece_tree(const Mesh& mesh, const std::vector<int>& faces, const TabuOptions& coarse_options);
 
 }  // namespace flowfold
