@@ -331,16 +331,13 @@ class Solver {
     split_v_ = -1;  // the tree was rerooted
     Move best;
     int blocked = 0;
-    if (opt_.first_pass_delta >= 0) {  // first only the moves that add at most first_pass_delta
-      pass_cap_ = opt_.first_pass_delta;
-      cut_off_ = false;
-      search_candidates(best, blocked);
-      pass_cap_ = INT_MAX;
-      if (best.v < 0 && cut_off_) {  // else the second pass would find nothing either
-        blocked = 0;
-        search_candidates(best, blocked);
-      }
-    } else {
+    // First only the moves that add at most first_pass_delta; in full again only if one was cut off.
+    pass_cap_ = opt_.first_pass_delta >= 0 ? opt_.first_pass_delta : INT_MAX;
+    cut_off_ = false;
+    search_candidates(best, blocked);
+    pass_cap_ = INT_MAX;
+    if (best.v < 0 && cut_off_) {  // cut_off_ stays false without a cap
+      blocked = 0;
       search_candidates(best, blocked);
     }
     if (best.v < 0) {
