@@ -26,10 +26,14 @@ int find_root(std::vector<int>& up, int x) {
 std::vector<GreedyOrder> component_orders(const Mesh& mesh, const Topology& topo, GreedyOrder order) {
   std::vector<int> component;
   const int count = face_components(topo, component);
-  if (order != GreedyOrder::kByTopology) return std::vector<GreedyOrder>(count, order);
-  const std::vector<ComponentCounts> counts = component_counts(mesh.faces, topo, component, count);
-  std::vector<GreedyOrder> orders(count);
-  for (int c = 0; c < count; ++c) orders[c] = counts[c].euler() == 2 ? GreedyOrder::kAcross : GreedyOrder::kSweep;
+  return component_orders(component_counts(mesh.faces, topo, component, count), order);
+}
+
+std::vector<GreedyOrder> component_orders(const std::vector<ComponentCounts>& counts, GreedyOrder order) {
+  if (order != GreedyOrder::kByTopology) return std::vector<GreedyOrder>(counts.size(), order);
+  std::vector<GreedyOrder> orders(counts.size());
+  for (size_t c = 0; c < counts.size(); ++c)
+    orders[c] = counts[c].euler() == 2 ? GreedyOrder::kAcross : GreedyOrder::kSweep;
   return orders;
 }
 

@@ -29,6 +29,8 @@ enum class GreedyOrder {
 
 /// The order of each component (face_components' ids) for `order`: kAcross or kSweep, kByTopology resolved.
 std::vector<GreedyOrder> component_orders(const Mesh& mesh, const Topology& topo, GreedyOrder order);
+/// The same from the components' counts (component_counts), when they are at hand.
+std::vector<GreedyOrder> component_orders(const std::vector<ComponentCounts>& counts, GreedyOrder order);
 
 /// Greedy overlap-avoiding growth (ours, a start for Tabu): from each component's root, grow the net one hinge
 /// at a time in its order (Prim order on the key), and accept a face only where it overlaps nothing placed so

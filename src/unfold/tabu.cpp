@@ -72,7 +72,10 @@ class Solver {
       for (int f = 0; f < mesh.num_faces(); ++f)
         for (int k = 0; k < 3; ++k) vertex_faces_[mesh.faces[f][k]].push_back(f);
     }
-    if (opt_.start == StartTree::kGreedy) piece_order_ = component_orders(mesh, topo, opt_.greedy_order);
+    if (opt_.start == StartTree::kGreedy) {
+      piece_counts_ = component_counts(mesh.faces, topo, component_, nc);
+      piece_order_ = component_orders(piece_counts_, opt_.greedy_order);
+    }
     on_path_.assign(mesh.num_faces(), 0);
     is_moved_.assign(mesh.num_faces(), 0);
     anc_.assign(mesh.num_faces(), 0);
@@ -214,11 +217,9 @@ class Solver {
   // Edge's). Returns whether any piece took one. Each coarse level gets a quarter of time_limit, shared out.
   bool multilevel_pieces(std::vector<int>& parent) {
     if (opt_.multilevel_min_faces <= 0) return false;
-    const std::vector<ComponentCounts> counts =
-        component_counts(mesh_.faces, topo_, component_, static_cast<int>(comp_faces_.size()));
     std::vector<int> suited;
     for (size_t c = 0; c < comp_faces_.size(); ++c)
-      if (static_cast<long>(comp_faces_[c].size()) >= opt_.multilevel_min_faces && counts[c].euler() == 2 &&
+      if (static_cast<long>(comp_faces_[c].size()) >= opt_.multilevel_min_faces && piece_counts_[c].euler() == 2 &&
           piece_count_[c] > 0)
         suited.push_back(static_cast<int>(c));
     TabuOptions coarse = opt_;
@@ -610,7 +611,8 @@ class Solver {
   bool started_ = false;     // a start tree was made (the multilevel start is tried for the first one only)
   bool multilevel_ = false;  // some piece's first start tree is the multilevel one
   std::vector<int> component_;
-  std::vector<GreedyOrder> piece_order_;  // greedy_tree's order per piece (kGreedy)
+  std::vector<ComponentCounts> piece_counts_;  // vertices, edges, faces per piece (kGreedy)
+  std::vector<GreedyOrder> piece_order_;       // greedy_tree's order per piece (kGreedy)
   std::vector<std::vector<int>> comp_faces_;
   std::vector<int> all_faces_;
   std::unique_ptr<UnfoldTree> tree_;
