@@ -2,6 +2,7 @@
 
 #include "mesh/decimate.h"
 #include "mesh/generators.h"
+#include "mesh/generators_more.h"
 #include "mesh/load.h"
 #include "mesh/validate.h"
 #include "mesh/topology.h"
@@ -127,11 +128,7 @@ TEST_CASE("guided along a mesh's own overlap-free net, the growth gives that net
 }
 
 TEST_CASE("guided_tree grows one tree per component") {
-  Mesh two = make_bumpy_sphere(1, 0.3, 5.0);
-  const Mesh other = make_torus(2.0, 0.7, 12, 6);
-  const int offset = two.num_vertices();
-  for (const Vec3& p : other.positions) two.positions.push_back(p + Vec3(10.0, 0.0, 0.0));
-  for (const Triangle& t : other.faces) two.add_face(t[0] + offset, t[1] + offset, t[2] + offset);
+  const Mesh two = side_by_side(make_bumpy_sphere(1, 0.3, 5.0), make_torus(2.0, 0.7, 12, 6), Vec3(10.0, 0.0, 0.0));
   const Topology topo = build_topology(two.num_vertices(), two.faces);
   const Net flat = make_net(two, topo, std::vector<int>(two.num_faces(), -1));  // every face a root: a poor guide
   std::vector<int> self(two.num_faces());
@@ -166,12 +163,9 @@ TEST_CASE("the multilevel start: taken on a large closed sphere only, its nets v
 }
 
 TEST_CASE("the multilevel start per piece: a large sphere beside a torus takes it, the torus does not") {
-  Mesh two = make_torus(2.0, 0.7, 12, 6);  // faces 0..143: the torus
-  const int torus_faces = two.num_faces();
-  const Mesh sphere = make_bumpy_sphere(3, 0.35, 6.0);
-  const int offset = two.num_vertices();
-  for (const Vec3& p : sphere.positions) two.positions.push_back(p + Vec3(10.0, 0.0, 0.0));
-  for (const Triangle& t : sphere.faces) two.add_face(t[0] + offset, t[1] + offset, t[2] + offset);
+  const Mesh torus = make_torus(2.0, 0.7, 12, 6);
+  const Mesh two = side_by_side(torus, make_bumpy_sphere(3, 0.35, 6.0), Vec3(10.0, 0.0, 0.0));
+  const int torus_faces = torus.num_faces();  // faces 0..143: the torus
   const Topology topo = build_topology(two.num_vertices(), two.faces);
 
   std::vector<int> sphere_faces;
