@@ -1,0 +1,117 @@
+#pragma once
+// The layout's working state, shared by its source files (layout.cpp: scale, numbering, title block, the run;
+// tab_placement.cpp: glue tabs; drafts.cpp: a piece's lines and labels; packing.cpp: pages; tiling.cpp:
+// pieces larger than a page). Not part of the module's interface: include layout/layout.h.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "layout/folds.h"
+#include "layout/layout.h"
+#include "layout/split.h"
+#include "mesh/topology.h"
+
+namespace flowfold::layout_detail {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMinMargin = 6.35;   // the printable limit of common printers (1/4 inch)
+constexpr double kFooter = 6;         // band at the bottom of the printable area for page numbers
+constexpr double kBandGap = 3;        // between the title block and the pieces on page 1
+
+/// A label while the piece is still in the net's frame (y up): `dir` is the baseline direction.
+struct LabelDraft {
+  std::string text;
+  Vec2 center, dir;
+  double height, max_width;
+  LabelKind kind;
+};
+
+/// One piece in the net's frame, in mm, y up.
+struct Draft {
+  std::vector<Segment> cuts;
+  std::vector<FoldLine> folds;
+  std::vector<Tab> tabs;
+  std::vector<std::array<Vec2, 3>> faces;
+  std::vector<int> face_mesh;  // mesh face of each entry of faces
+  std::vector<LabelDraft> labels;
+};
+
+/// One piece on its own sheet frame: y down, bounding box [0, w] × [0, h].
+struct Local {
+  std::vector<Segment> cuts;
+  std::vector<FoldLine> folds;
+  std::vector<Tab> tabs;
+  std::vector<std::array<Vec2, 3>> faces;
+  std::vector<int> face_mesh;  // mesh face of each entry of faces
+  std::vector<Label> labels;
+  double w = 0, h = 0;
+};
+
+/// The factor by which `l` must shrink to fit `area` turned the better way (>= 1: it fits).
+inline double fit_ratio(const Rect& area, const Local& l) {
+  auto ratio = [&](double w, double h) {
+    return std::min(w > 0 ? area.width() / w : INFINITY, h > 0 ? area.height() / h : INFINITY);
+  };
+  return std::max(ratio(l.w, l.h), ratio(l.h, l.w));
+}
+
+struct CutPair {
+  int id = 0;
+  std::array<std::array<int, 2>, 2> side{};  ///< (face, k) of each side; side 0 is met first
+};
+
+struct PlacedTab {
+  std::vector<Vec2> polygon;
+  double height;
+};
+
+std::string format_number(double v, int decimals);
+/// Significant figures that a person can read off: 12.3, 0.482, 153.
+std::string format_size(double v);
+
+class Layouter {
+ public:
+  Layouter(const Mesh& mesh, const Net& net, const LayoutOptions& opt) : mesh_(mesh), input_(net), net_(&net), opt_(opt) {}
+  Sheets run();
+
+ private:
+  void validate() const;
+  void setup_pages();
+  void prepare_net();
+  void number_cut_pairs();
+  double requested_scale() const;
+  std::vector<Local> build_locals(double& scale);
+  double fit_scale() const;
+  std::vector<Draft> build_drafts(double scale_mm);
+  std::vector<std::array<std::optional<PlacedTab>, 2>> place_tabs(double s);
+  Local orient(const Draft& d) const;
+  void title_block(Page& page, double scale_mm, int num_pieces) const;
+  void place_pieces(const std::vector<Local>& locals);
+  void pack(const std::vector<Local>& locals, Packing packing);
+  void add_piece_to_page(Page& page, const Local& local, int piece, const Vec2& origin, bool rotated) const;
+  void tile_piece(const Local& local, int piece);
+  Page new_page() const;
+
+  const Mesh& mesh_;
+  const Net& input_;
+  const Net* net_;       // the input, or its split when `--oversize split` cut pieces apart
+  SplitResult split_;
+  const LayoutOptions& opt_;
+  Sheets sheets_;
+  std::vector<Vec3> positions_;
+  Topology topo_;
+  NetEdges edges_;
+  std::vector<int> piece_of_;
+  std::vector<int> edge_id_;  // per mesh edge: cut pair id, 0 for none
+  std::vector<CutPair> pairs_;
+  double page_w_ = 0, page_h_ = 0;
+  Rect printable_, area_first_, area_other_;
+  double title_h_ = 0;
+  struct Tile { int piece, i, j, nx, ny; };
+  std::vector<std::optional<Tile>> page_tile_;
+};
+
+}  // namespace flowfold::layout_detail

@@ -1,0 +1,219 @@
+#include "layout/layouter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flowfold::layout_detail {
+
+void Layouter::add_piece_to_page(Page& page, const Local& local, int piece, const Vec2& origin, bool rotated) const {
+  // A quarter turn keeps handedness: (x, y) → (h − y, x).
+  auto tr = [&](const Vec2& p) { return rotated ? Vec2(origin + Vec2(local.h - p.y(), p.x())) : Vec2(origin + p); };
+  for (const auto& s : local.cuts) page.cuts.push_back({tr(s.a), tr(s.b)});
+  for (const auto& f : local.folds) page.folds.push_back({{tr(f.line.a), tr(f.line.b)}, f.kind, f.angle_deg});
+  for (const auto& t : local.tabs) {
+    Tab tab = t;
+    tab.polygon.clear();
+    for (const Vec2& p : t.polygon) tab.polygon.push_back(tr(p));
+    page.tabs.push_back(std::move(tab));
+  }
+  for (size_t k = 0; k < local.faces.size(); ++k) {
+    const auto& t = local.faces[k];
+    page.faces.push_back({tr(t[0]), tr(t[1]), tr(t[2])});
+    page.face_piece.push_back(piece);
+    page.face_mesh.push_back(local.face_mesh[k]);
+  }
+  for (Label l : local.labels) {
+    l.center = tr(l.center);
+    if (rotated) l.angle_rad += kPi / 2;
+    // Readable on the page: piece names upright (they sit in a circle, any angle fits), edge ids never
+    // upside down (turning a box about its centre by 180° covers the same box).
+    if (l.kind == LabelKind::Piece) l.angle_rad = 0;
+    l.angle_rad = std::remainder(l.angle_rad, 2 * kPi);
+    if (l.angle_rad > kPi / 2 + 1e-9) l.angle_rad -= kPi;
+    if (l.angle_rad < -kPi / 2 - 1e-9) l.angle_rad += kPi;
+    page.labels.push_back(std::move(l));
+  }
+}
+
+void Layouter::place_pieces(const std::vector<Local>& locals) {
+  if (opt_.packing != Packing::Fewest) return pack(locals, opt_.packing);
+  // Both packings (milliseconds each), keeping the one with fewer pages; skyline on a tie.
+  const Sheets before = sheets_;
+  const auto tiles_before = page_tile_;
+  pack(locals, Packing::Skyline);
+  Sheets sky = std::move(sheets_);
+  auto sky_tiles = std::move(page_tile_);
+  sheets_ = before;
+  page_tile_ = tiles_before;
+  pack(locals, Packing::Shelf);
+  if (sky.pages.size() <= sheets_.pages.size()) {
+    sheets_ = std::move(sky);
+    page_tile_ = std::move(sky_tiles);
+  }
+}
+
+void Layouter::pack(const std::vector<Local>& locals, Packing packing) {
+  struct Shelf { double y, height, x_next; };
+  // Skyline: from left to right, where the filled part of the page ends (y down: the lowest filled y).
+  struct Span { double x0, x1, y; };
+  struct Bin {
+    Rect area;
+    double y_next;
+    std::vector<Shelf> shelves;
+    std::vector<Span> skyline;
+  };
+  std::vector<Bin> bins;
+  const double gap = opt_.piece_gap;
+  const bool page_tall = area_other_.height() >= area_other_.width();
+  const bool skyline = packing == Packing::Skyline;
+  auto fits_empty = [&](const Rect& area, double w, double h) {
+    return w <= area.width() + 1e-9 && h <= area.height() + 1e-9;
+  };
+  auto make_bin = [&](const Rect& area) { return Bin{area, area.y0, {}, {{area.x0, area.x1 + gap, area.y0}}}; };
+  // Skyline: the top-most position (then left-most) for a w × h box, at the left end of some span; the
+  // box takes w + gap of the skyline so the next piece keeps its distance.
+  auto skyline_spot = [&](const Bin& bin, double w, double h) -> std::optional<Vec2> {
+    std::optional<Vec2> best;
+    for (size_t i = 0; i < bin.skyline.size(); ++i) {
+      const double x = bin.skyline[i].x0;
+      if (x + w > bin.area.x1 + 1e-9) break;
+      double y = bin.area.y0;
+      for (const Span& sp : bin.skyline)
+        if (sp.x1 > x + 1e-9 && sp.x0 < x + w - 1e-9) y = std::max(y, sp.y);
+      if (y + h > bin.area.y1 + 1e-9) continue;
+      if (!best || y < best->y() - 1e-9) best = Vec2(x, y);  // lowest bottom edge = lowest top (same h)
+    }
+    return best;
+  };
+  auto skyline_take = [&](Bin& bin, const Vec2& at, double w, double h) {
+    const double x0 = at.x(), x1 = at.x() + w + gap;
+    std::vector<Span> out;
+    for (const Span& sp : bin.skyline) {
+      if (sp.x1 <= x0 + 1e-12 || sp.x0 >= x1 - 1e-12) {
+        out.push_back(sp);
+        continue;
+      }
+      if (sp.x0 < x0 - 1e-9) out.push_back({sp.x0, x0, sp.y});  // no zero-width spans
+      if (sp.x1 > x1 + 1e-9) out.push_back({x1, sp.x1, sp.y});
+    }
+    out.push_back({x0, x1, at.y() + h + gap});
+    std::sort(out.begin(), out.end(), [](const Span& a, const Span& b) { return a.x0 < b.x0; });
+    bin.skyline.clear();
+    for (const Span& sp : out)  // merge neighbours at one height
+      if (!bin.skyline.empty() && std::abs(bin.skyline.back().y - sp.y) < 1e-12) bin.skyline.back().x1 = sp.x1;
+      else bin.skyline.push_back(sp);
+  };
+  // Try to place a w × h box in bin b; on success returns its top-left corner.
+  auto try_bin = [&](Bin& bin, double w, double h) -> std::optional<Vec2> {
+    if (skyline) {
+      const std::optional<Vec2> at = skyline_spot(bin, w, h);
+      if (at) skyline_take(bin, *at, w, h);
+      return at;
+    }
+    for (Shelf& s : bin.shelves)
+      if (s.x_next + w <= bin.area.x1 + 1e-9 && h <= s.height + 1e-9) {
+        const Vec2 at(s.x_next, s.y);
+        s.x_next += w + gap;
+        return at;
+      }
+    if (bin.y_next + h <= bin.area.y1 + 1e-9 && bin.area.x0 + w <= bin.area.x1 + 1e-9) {
+      bin.shelves.push_back({bin.y_next, h, bin.area.x0 + w + gap});
+      bin.y_next += h + gap;
+      return Vec2(bin.area.x0, bin.shelves.back().y);
+    }
+    return std::nullopt;
+  };
+
+  // Preferred orientation: long side along the page's long side. Tallest first (shelf packing).
+  std::vector<int> order(locals.size());
+  std::vector<bool> turn(locals.size());
+  for (size_t i = 0; i < locals.size(); ++i) {
+    order[i] = static_cast<int>(i);
+    const bool piece_tall = locals[i].h >= locals[i].w;
+    turn[i] = piece_tall != page_tall;
+  }
+  auto height_of = [&](int i, bool t) { return t ? locals[i].w : locals[i].h; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return height_of(a, turn[a]) > height_of(b, turn[b]); });
+  if (skyline)  // largest first: the big boxes shape the skyline, the small ones fill its steps
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return locals[a].w * locals[a].h > locals[b].w * locals[b].h;
+    });
+
+  std::vector<int> oversized;
+  for (int i : order) {
+    const Local& l = locals[i];
+    std::optional<Vec2> at;
+    int bin_index = -1;
+    bool rotated = false;
+    if (skyline) {
+      // First page where it fits, turned whichever way ends higher up on that page.
+      for (size_t b = 0; b < bins.size() && !at; ++b) {
+        std::optional<Vec2> best;
+        bool best_t = false;
+        for (const bool t : {static_cast<bool>(turn[i]), !turn[i]}) {
+          const double w = t ? l.h : l.w, h = t ? l.w : l.h;
+          const std::optional<Vec2> spot = skyline_spot(bins[b], w, h);
+          if (spot && (!best || spot->y() + h < best->y() + (best_t ? l.w : l.h) - 1e-9)) best = spot, best_t = t;
+        }
+        if (best) {
+          skyline_take(bins[b], *best, best_t ? l.h : l.w, best_t ? l.w : l.h);
+          at = best, bin_index = static_cast<int>(b), rotated = best_t;
+        }
+      }
+    } else {
+      for (int attempt = 0; attempt < 2 && !at; ++attempt) {
+        const bool t = attempt == 0 ? turn[i] : !turn[i];
+        const double w = t ? l.h : l.w, h = t ? l.w : l.h;
+        for (size_t b = 0; b < bins.size() && !at; ++b)
+          if ((at = try_bin(bins[b], w, h))) bin_index = static_cast<int>(b), rotated = t;
+      }
+    }
+    for (int attempt = 0; attempt < 2 && !at; ++attempt) {
+      const bool t = attempt == 0 ? turn[i] : !turn[i];
+      const double w = t ? l.h : l.w, h = t ? l.w : l.h;
+      const Rect area = bins.empty() ? area_first_ : area_other_;
+      if (!fits_empty(area, w, h)) continue;
+      bins.push_back(make_bin(area));
+      at = try_bin(bins.back(), w, h);
+      bin_index = static_cast<int>(bins.size()) - 1;
+      rotated = t;
+    }
+    if (!at && bins.empty()) {
+      // Not even on page 1: open page 1 (for the title block) and keep the piece for the later pages.
+      bins.push_back(make_bin(area_first_));
+    }
+    if (!at) {
+      // Try the pages after the first at full height before giving up to tiling.
+      for (int attempt = 0; attempt < 2 && !at; ++attempt) {
+        const bool t = attempt == 0 ? turn[i] : !turn[i];
+        const double w = t ? l.h : l.w, h = t ? l.w : l.h;
+        if (!fits_empty(area_other_, w, h)) continue;
+        bins.push_back(make_bin(area_other_));
+        at = try_bin(bins.back(), w, h);
+        bin_index = static_cast<int>(bins.size()) - 1;
+        rotated = t;
+      }
+    }
+    if (!at) {
+      oversized.push_back(i);
+      continue;
+    }
+    while (static_cast<int>(sheets_.pages.size()) <= bin_index) {
+      sheets_.pages.push_back(new_page());
+      page_tile_.emplace_back();
+    }
+    add_piece_to_page(sheets_.pages[bin_index], l, i, *at, rotated);
+    sheets_.pieces[i].pages.push_back(bin_index);
+    sheets_.pieces[i].width = rotated ? l.h : l.w;
+    sheets_.pieces[i].height = rotated ? l.w : l.h;
+  }
+  if (sheets_.pages.empty()) {
+    sheets_.pages.push_back(new_page());
+    page_tile_.emplace_back();
+  }
+  std::sort(oversized.begin(), oversized.end());
+  for (int i : oversized) tile_piece(locals[i], i);
+}
+
+}  // namespace flowfold::layout_detail
