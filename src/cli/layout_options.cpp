@@ -39,6 +39,9 @@ void add_layout_options(CLI::App* cmd, LayoutCliOptions& o) {
   cmd->add_option("--flat-angle", o.flat_angle, "Folds flatter than this (degrees) are not drawn")
       ->group(g)
       ->capture_default_str();
+  cmd->add_option("--min-font", o.min_font, "Smallest edge id in points (font size; docs/cli.md says why 6)")
+      ->group(g)
+      ->capture_default_str();
   cmd->add_option("--profile", o.profile, "Output style: a built-in profile name or a .ini file")
       ->group(g)
       ->capture_default_str();
@@ -88,6 +91,7 @@ void write_sheets(const Mesh& mesh, const Net& net, const LayoutCliOptions& o, c
   lo.tab_width = o.tab_width != 0 ? o.tab_width : profile.tab_width;
   lo.tab_angle = o.tab_angle != 0 ? o.tab_angle : profile.tab_angle;
   lo.flat_angle = o.flat_angle;
+  lo.min_font = o.min_font;
   lo.title = !o.title.empty() ? o.title
              : !mesh.source_path.empty() ? std::filesystem::path(mesh.source_path).stem().string()
                                          : std::string();

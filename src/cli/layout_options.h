@@ -21,6 +21,7 @@ struct LayoutCliOptions {
   double tab_width = 0;      ///< mm; 0 = the profile's
   double tab_angle = 0;      ///< degrees; 0 = the profile's
   double flat_angle = 3;
+  double min_font = 6;       ///< pt: smallest edge id
   std::string profile = "print";
   std::string tab_fill = "grey";  ///< grey (the profile's tab colour) or texture (the glued face's texture)
   double dpi = 150;

@@ -36,6 +36,7 @@ void Layouter::validate() const {
   if (!(opt_.tab_width > 0 && opt_.tab_width <= 50)) throw UsageError("--tab-width must be in (0, 50] mm");
   if (!(opt_.tab_angle >= 5 && opt_.tab_angle <= 90)) throw UsageError("--tab-angle must be in [5, 90] degrees");
   if (!(opt_.flat_angle >= 0 && opt_.flat_angle < 180)) throw UsageError("--flat-angle must be in [0, 180) degrees");
+  if (!(opt_.min_font >= 1 && opt_.min_font <= 36)) throw UsageError("--min-font must be in [1, 36] pt");
   if (!(opt_.piece_gap >= 0 && opt_.piece_gap <= 50)) throw UsageError("piece gap must be in [0, 50] mm");
   if (!(opt_.tile_overlap >= 0 && opt_.tile_overlap <= 50)) throw UsageError("tile overlap must be in [0, 50] mm");
   if (opt_.size_mode != SizeMode::Fit && !(opt_.size > 0 && std::isfinite(opt_.size) && opt_.size < 1e9))
@@ -72,22 +73,10 @@ void Layouter::setup_pages() {
 }
 
 void Layouter::number_cut_pairs() {
-  pairs_.clear();
-  edge_id_.assign(topo_.edges.size(), 0);
-  for (const NetPiece& piece : net_->pieces)
-    for (int f : piece.faces)
-      for (int k = 0; k < 3; ++k) {
-        const int e = topo_.face_edge[f][k];
-        if (edges_.role[e] != EdgeRole::CutPair || edge_id_[e] != 0) continue;
-        CutPair pair;
-        pair.id = static_cast<int>(pairs_.size()) + 1;
-        pair.side[0] = {f, k};
-        const auto& sides = topo_.edges[e].sides;
-        pair.side[1] = (sides[0][0] == f && sides[0][1] == k) ? sides[1] : sides[0];
-        edge_id_[e] = pair.id;
-        pairs_.push_back(pair);
-      }
-  sheets_.cut_pairs = static_cast<int>(pairs_.size());
+  glued_ = find_glued_edges(*net_, topo_, edges_, piece_of_);
+  sheets_.cut_pairs = static_cast<int>(glued_.glued.size());
+  sheets_.closed_cuts = glued_.closed_cuts;
+  sheets_.merged_cuts = glued_.merged;
 }
 
 double Layouter::fit_scale() const {
@@ -115,6 +104,7 @@ Local Layouter::orient(const Draft& d) const {
   std::vector<Vec2> pts;
   for (const auto& t : d.faces) pts.insert(pts.end(), t.begin(), t.end());
   for (const auto& t : d.tabs) pts.insert(pts.end(), t.polygon.begin(), t.polygon.end());
+  pts.insert(pts.end(), d.extra_ink.begin(), d.extra_ink.end());
   const OrientedBox box = min_area_box(pts);
   const Vec2 u = box.axis, n(-u.y(), u.x());
   // Rotate the box onto the axes and flip y: the page is y down, the net y up, so this keeps the net's
@@ -131,10 +121,12 @@ Local Layouter::orient(const Draft& d) const {
   auto place = [&](const Vec2& p) { return Vec2(map(p) - lo); };
   for (const auto& s : d.cuts) out.cuts.push_back({place(s.a), place(s.b)});
   for (const auto& f : d.folds) out.folds.push_back({{place(f.line.a), place(f.line.b)}, f.kind, f.angle_deg});
+  for (const auto& s : d.leaders) out.leaders.push_back({place(s.a), place(s.b)});
   for (const auto& t : d.tabs) {
     Tab tab = t;
     tab.polygon.clear();
     for (const Vec2& p : t.polygon) tab.polygon.push_back(place(p));
+    tab.edge = {place(t.edge.a), place(t.edge.b)};
     out.tabs.push_back(std::move(tab));
   }
   for (const auto& t : d.faces) out.faces.push_back({place(t[0]), place(t[1]), place(t[2])});
@@ -261,6 +253,7 @@ Sheets Layouter::run() {
   positions_ = net_->positions.empty() ? mesh_.positions : net_->positions;
   topo_ = build_topology(mesh_.num_vertices(), mesh_.faces);
   sheets_.margin = opt_.margin;
+  sheets_.min_font = opt_.min_font;
   sheets_.title = opt_.title;
   const double requested = requested_scale();
   double scale = requested;

@@ -52,6 +52,9 @@ struct LayoutOptions {
   TabMode tabs = TabMode::One;
   double tab_width = 5;       ///< tab height from its edge, mm
   double tab_angle = 45;      ///< degrees between a tab's side and its edge (clipped to the glued face's corner)
+  /// Smallest edge id, font size in points (digits are 0.73 of it): ids go on their tab, else in their face,
+  /// else just outside the cut with a leader, never smaller (docs/cli.md says why 6).
+  double min_font = 6;
   double min_tab_width = 1;   ///< tabs shrunk below this are dropped (with a warning)
   TabPlacement tab_placement = TabPlacement::Search;
   double flat_angle = 3;      ///< folds bending less than this (degrees) are not drawn

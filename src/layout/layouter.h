@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "layout/folds.h"
+#include "layout/glued_edges.h"
 #include "layout/layout.h"
 #include "layout/split.h"
+#include "layout/tabs.h"
 #include "mesh/topology.h"
 
 namespace flowfold::layout_detail {
@@ -37,6 +39,8 @@ struct Draft {
   std::vector<std::array<Vec2, 3>> faces;
   std::vector<int> face_mesh;  // mesh face of each entry of faces
   std::vector<LabelDraft> labels;
+  std::vector<Segment> leaders;  // from an edge to its id placed outside the piece
+  std::vector<Vec2> extra_ink;   // corners of labels outside the piece: part of its bounding box
 };
 
 /// One piece on its own sheet frame: y down, bounding box [0, w] × [0, h].
@@ -47,6 +51,7 @@ struct Local {
   std::vector<std::array<Vec2, 3>> faces;
   std::vector<int> face_mesh;  // mesh face of each entry of faces
   std::vector<Label> labels;
+  std::vector<Segment> leaders;
   double w = 0, h = 0;
 };
 
@@ -58,15 +63,18 @@ inline double fit_ratio(const Rect& area, const Local& l) {
   return std::max(ratio(l.w, l.h), ratio(l.h, l.w));
 }
 
-struct CutPair {
-  int id = 0;
-  std::array<std::array<int, 2>, 2> side{};  ///< (face, k) of each side; side 0 is met first
-};
-
 struct PlacedTab {
-  std::vector<Vec2> polygon;
+  std::vector<Vec2> polygon;  ///< its base (polygon[0] → polygon[1]) lies on its glued edge's side
   double height;
 };
+
+/// Per glued edge (index into GluedEdges::glued), per side: the tab placed there, if any.
+using TabPlan = std::vector<std::array<std::optional<PlacedTab>, 2>>;
+
+/// The smallest cap height (mm) of an edge id: `min_font` points is the font size, digits are
+/// kCapHeightEm of it (DejaVu Sans).
+constexpr double kCapHeightEm = 0.729;
+inline double cap_height_mm(double points) { return points * 25.4 / 72 * kCapHeightEm; }
 
 std::string format_number(double v, int decimals);
 /// Significant figures that a person can read off: 12.3, 0.482, 153.
@@ -86,7 +94,9 @@ class Layouter {
   std::vector<Local> build_locals(double& scale);
   double fit_scale() const;
   std::vector<Draft> build_drafts(double scale_mm);
-  std::vector<std::array<std::optional<PlacedTab>, 2>> place_tabs(double s);
+  TabPlan place_tabs(double s, const std::vector<PolygonGrid>& face_grids, std::vector<PolygonGrid>& tab_grids);
+  void place_edge_labels(double s, const TabPlan& tabs, const std::vector<PolygonGrid>& face_grids,
+                         std::vector<PolygonGrid>& tab_grids, std::vector<Draft>& drafts);
   Local orient(const Draft& d) const;
   void title_block(Page& page, double scale_mm, int num_pieces) const;
   void place_pieces(const std::vector<Local>& locals);
@@ -105,8 +115,7 @@ class Layouter {
   Topology topo_;
   NetEdges edges_;
   std::vector<int> piece_of_;
-  std::vector<int> edge_id_;  // per mesh edge: cut pair id, 0 for none
-  std::vector<CutPair> pairs_;
+  GluedEdges glued_;
   double page_w_ = 0, page_h_ = 0;
   Rect printable_, area_first_, area_other_;
   double title_h_ = 0;

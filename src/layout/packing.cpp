@@ -10,10 +10,12 @@ void Layouter::add_piece_to_page(Page& page, const Local& local, int piece, cons
   auto tr = [&](const Vec2& p) { return rotated ? Vec2(origin + Vec2(local.h - p.y(), p.x())) : Vec2(origin + p); };
   for (const auto& s : local.cuts) page.cuts.push_back({tr(s.a), tr(s.b)});
   for (const auto& f : local.folds) page.folds.push_back({{tr(f.line.a), tr(f.line.b)}, f.kind, f.angle_deg});
+  for (const auto& s : local.leaders) page.leaders.push_back({tr(s.a), tr(s.b)});
   for (const auto& t : local.tabs) {
     Tab tab = t;
     tab.polygon.clear();
     for (const Vec2& p : t.polygon) tab.polygon.push_back(tr(p));
+    tab.edge = {tr(t.edge.a), tr(t.edge.b)};
     page.tabs.push_back(std::move(tab));
   }
   for (size_t k = 0; k < local.faces.size(); ++k) {

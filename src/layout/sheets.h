@@ -27,12 +27,15 @@ struct FoldLine {
 };
 
 /// A glue tab: a convex polygon (trapezoid or triangle) whose first two points are its base on the edge.
+/// The base may be shorter than its glued edge (a tab made narrower to fit), and a glued edge may join
+/// several collinear mesh edges; `face`, `corner`, `glued_to` and `edge` name the one under the base's middle.
 struct Tab {
   std::vector<Vec2> polygon;  ///< base first (in the direction of its face's edge), then the free side
   int edge_id = 0;
-  int face = -1;      ///< mesh face it hangs on; its base is that face's corner `corner` → `corner` + 1
+  int face = -1;      ///< mesh face it hangs on; `edge` is that face's corner `corner` → `corner` + 1
   int corner = 0;
   int glued_to = -1;  ///< mesh face it is glued under (across the cut edge)
+  Segment edge;       ///< that mesh edge on the page (mm), in the direction of `face`
 };
 
 enum class LabelKind { EdgeId, Piece, Title, Note, PageNumber };
@@ -77,6 +80,7 @@ struct Page {
   std::vector<int> face_piece;        ///< per entry of `faces`: index into Sheets::pieces
   std::vector<int> face_mesh;         ///< per entry of `faces`: its mesh face (for textures and colours)
   std::vector<Label> labels;
+  std::vector<Segment> leaders;       ///< short lines from an edge to its id printed outside the piece
   std::vector<Mark> marks;
   bool tiled = false;                 ///< shows a window of a piece larger than a page
 };
@@ -96,11 +100,18 @@ struct Sheets {
   double scale = 1;                  ///< mm on the sheet per model unit of the input mesh
   double margin = 10;                ///< mm
   std::string title;                 ///< model name, used for the title block and PDF metadata
-  int cut_pairs = 0;                 ///< cut edge pairs, each with one id printed twice
+  int cut_pairs = 0;                 ///< glued edges, each with one id printed twice (see closed_cuts, merged_cuts)
+  int closed_cuts = 0;               ///< cut edges whose two sides coincide on the sheet: not drawn, not glued
+  int merged_cuts = 0;               ///< cut edges joined to a collinear neighbour's glued edge (one id, one tab)
   int split_cuts = 0;                ///< tree edges cut by `--oversize split` (each is one more cut pair)
   int tabs_shrunk = 0;               ///< tabs placed lower than the requested tab width to keep clear
   int tabs_dropped = 0;              ///< tabs that could not be placed without overlap (id still printed)
   int tabs_dropped_slits = 0;        ///< of those, on slits: both sides of the cut meet at one corner on the sheet
+  int tabs_narrowed = 0;             ///< of the placed tabs, those on only part of their edge (to keep clear)
+  double min_font = 6;               ///< pt: the floor of edge ids (LayoutOptions::min_font)
+  int ids_on_tabs = 0, ids_in_faces = 0;  ///< edge ids placed at or above the floor, on a tab / in a face
+  int ids_outside = 0;               ///< edge ids at the floor just outside their cut, with a leader
+  int ids_crowded = 0;               ///< edge ids with no room at the floor: printed at it, over other ink
   std::vector<std::string> warnings; ///< for the CLI to print (library code never prints)
 };
 

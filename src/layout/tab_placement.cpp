@@ -15,59 +15,48 @@ double corner_angle(const Vec3& v, const Vec3& p, const Vec3& q) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+/// Parts of a glued edge a narrowed tab may take (fractions along its base): where a slit or a neighbour's
+/// tab leaves no room along the whole edge, the far end of a wedge or the middle usually still has some.
+constexpr std::array<std::array<double, 2>, 7> kNarrowSpans = {
+    {{0.15, 0.85}, {0.3, 1.0}, {0.0, 0.7}, {0.5, 1.0}, {0.0, 0.5}, {0.3, 0.7}, {0.6, 1.0}}};
+
 }  // namespace
 
-std::vector<std::array<std::optional<PlacedTab>, 2>> Layouter::place_tabs(double s) {
-  const int np = static_cast<int>(net_->pieces.size());
-  auto C = [&](int f, int k) -> Vec2 { return net_->corners[f][k % 3] * s; };
-
-  // Two grids per piece of one extent: its triangles, and the tabs placed on it.
-  std::vector<PolygonGrid> grids, tab_grids;
-  grids.reserve(np);
-  tab_grids.reserve(np);
-  for (const NetPiece& piece : net_->pieces) {
-    Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
-    double edge_sum = 0;
-    for (int f : piece.faces)
-      for (int k = 0; k < 3; ++k) {
-        lo = lo.cwiseMin(C(f, k)), hi = hi.cwiseMax(C(f, k));
-        edge_sum += (C(f, k + 1) - C(f, k)).norm();
-      }
-    const double pad = opt_.tab_width + 1;
-    lo -= Vec2(pad, pad), hi += Vec2(pad, pad);
-    const double nf = std::max<double>(1, piece.faces.size());
-    const double cell = std::max({edge_sum / (3 * nf), std::sqrt((hi - lo).prod() / nf), 1e-6});
-    grids.emplace_back(lo, hi, cell);
-    tab_grids.emplace_back(lo, hi, cell);
-    for (int f : piece.faces) grids.back().add({C(f, 0), C(f, 1), C(f, 2)});
-  }
-
-  // Tabs. tab_of[pair][side] is the placed tab or nothing. Each pair (each side with --tabs both) gets a list
-  // of candidate shapes, largest first: full height down to the smallest printable one, and narrower side
-  // angles (a 45° side runs into the faces next to a corner where the net leaves less room there). The
-  // pairs with the fewest candidates clear of their piece choose first, so a pair with no alternative is
-  // not blocked by the tab of one that had many.
-  std::vector<std::array<std::optional<PlacedTab>, 2>> tab_of(pairs_.size());
+TabPlan Layouter::place_tabs(double s, const std::vector<PolygonGrid>& grids, std::vector<PolygonGrid>& tab_grids) {
+  // tab_of[glued edge][side] is the placed tab or nothing. Each glued edge (each side with --tabs both) gets
+  // a list of candidate shapes, largest first: full height down to the smallest printable one, and narrower
+  // side angles (a 45° side runs into the faces next to a corner where the net leaves less room there). The
+  // edges with the fewest candidates clear of their piece choose first, so an edge with no alternative is
+  // not blocked by the tab of one that had many. What is left without a tab then tries tabs on part of its
+  // edge only (kNarrowSpans), between the tabs already placed.
+  TabPlan tab_of(glued_.glued.size());
   const double max_angle = opt_.tab_angle * kPi / 180;
+  const bool search = opt_.tab_placement == TabPlacement::Search;
   struct Candidate {
     std::vector<Vec2> polygon;
     double height, area;
     int side;
-    bool full;  // the requested height and angle (clipped only by the glued face's corners)
+    bool full;    // the requested height and angle (clipped only by the glued face's corners)
+    bool narrow;  // on part of the edge only
   };
-  auto candidates_on = [&](const CutPair& pair, int side, std::vector<Candidate>& out) {
-    const auto [f, k] = pair.side[side];
-    const int g = pair.side[1 - side][0];
-    const Triangle& tg = mesh_.faces[g];
-    // The tab is glued under face g: its sides must not leave g, so clip them to g's corner angles.
-    const int va = mesh_.faces[f][k], vb = mesh_.faces[f][(k + 1) % 3];
-    auto angle_in_g = [&](int v) {
+  // Candidates for side `side` of glued edge `gi` on the part [t0, t1] of its base.
+  auto candidates_on = [&](int gi, int side, double t0, double t1, std::vector<Candidate>& out) {
+    const GluedEdge& ge = glued_.glued[gi];
+    const EdgeSide first = ge.sides[side].front(), last = ge.sides[side].back();
+    // The tab is glued under the other side's faces: at the edge's ends its sides must not leave the face
+    // there, so they are clipped to that face's corner angle; inside the edge only the requested angle holds.
+    const int va = mesh_.faces[first.face][first.k], vb = mesh_.faces[last.face][(last.k + 1) % 3];
+    auto angle_in = [&](int g, int v) {
+      const Triangle& tg = mesh_.faces[g];
       for (int c = 0; c < 3; ++c)
         if (tg[c] == v) return corner_angle(positions_[v], positions_[tg[(c + 1) % 3]], positions_[tg[(c + 2) % 3]]);
       return max_angle;
     };
-    const double ga = angle_in_g(va), gb = angle_in_g(vb);
-    const bool search = opt_.tab_placement == TabPlacement::Search;
+    const double ga = t0 > 0 ? max_angle : angle_in(ge.sides[1 - side].back().face, va);
+    const double gb = t1 < 1 ? max_angle : angle_in(ge.sides[1 - side].front().face, vb);
+    const Vec2 A = ge.base[side][0] * s, B = ge.base[side][1] * s;
+    const Vec2 a0 = A + (B - A) * t0, b0 = A + (B - A) * t1;
+    const int piece = piece_of_[first.face];
     std::vector<double> angles = {max_angle};
     for (double deg : {30.0, 15.0})
       if (search && deg * kPi / 180 < max_angle - 1e-9) angles.push_back(deg * kPi / 180);
@@ -77,7 +66,7 @@ std::vector<std::array<std::optional<PlacedTab>, 2>> Layouter::place_tabs(double
     for (double angle : angles)
       for (double factor : heights) {
         const double ta = std::clamp(ga, 1e-3, angle), tb = std::clamp(gb, 1e-3, angle);
-        std::vector<Vec2> poly = tab_polygon(C(f, k), C(f, k + 1), ta, tb, factor * opt_.tab_width);
+        std::vector<Vec2> poly = tab_polygon(a0, b0, ta, tb, factor * opt_.tab_width);
         if (poly.size() < 3) continue;
         // The tab's real height (a triangle may be lower than asked): reject slivers.
         const Vec2 a = poly[0], b = poly[1];
@@ -86,72 +75,89 @@ std::vector<std::array<std::optional<PlacedTab>, 2>> Layouter::place_tabs(double
         for (size_t i = 2; i < poly.size(); ++i) h = std::max(h, std::abs(cross2(a, b, poly[i])) / len);
         for (size_t i = 0; i < poly.size(); ++i) area += cross2(Vec2(0, 0), poly[i], poly[(i + 1) % poly.size()]);
         if (h < opt_.min_tab_width) continue;
-        if (grids[piece_of_[f]].overlaps(poly)) continue;  // into its own piece: never possible
+        if (grids[piece].overlaps(poly)) continue;  // into its own piece: never possible
         // First fit tries both sides at one height before the next: order by height only.
-        out.push_back({std::move(poly), h, search ? std::abs(area) / 2 : factor, side, factor == 1.0 && angle == max_angle});
+        const bool narrow = t0 > 0 || t1 < 1;
+        out.push_back({std::move(poly), h, search ? std::abs(area) / 2 : factor, side,
+                       !narrow && factor == 1.0 && angle == max_angle, narrow});
       }
   };
   struct Job {
-    int pair;
+    int glued;
+    std::vector<int> sides;
     std::vector<Candidate> candidates;
+  };
+  auto by_area = [](std::vector<Candidate>& c) {
+    std::stable_sort(c.begin(), c.end(), [](const Candidate& x, const Candidate& y) { return x.area > y.area * (1 + 1e-9); });
   };
   std::vector<Job> jobs;
   if (opt_.tabs != TabMode::None) {
-    for (const CutPair& pair : pairs_) {
-      const int pref = (opt_.tabs == TabMode::Alternate && pair.id % 2 == 0) ? 1 : 0;
+    for (int gi = 0; gi < static_cast<int>(glued_.glued.size()); ++gi) {
+      const int pref = (opt_.tabs == TabMode::Alternate && (gi + 1) % 2 == 0) ? 1 : 0;
       for (int side : {pref, 1 - pref}) {
-        if (opt_.tabs == TabMode::Both || side == pref) jobs.push_back({pair.id, {}});
-        candidates_on(pair, side, jobs.back().candidates);
+        if (opt_.tabs == TabMode::Both || side == pref) jobs.push_back({gi, {}, {}});
+        jobs.back().sides.push_back(side);
+        candidates_on(gi, side, 0, 1, jobs.back().candidates);
       }
     }
-    for (Job& job : jobs)
-      std::stable_sort(job.candidates.begin(), job.candidates.end(),
-                       [](const Candidate& x, const Candidate& y) { return x.area > y.area * (1 + 1e-9); });
-    if (opt_.tab_placement == TabPlacement::Search)
+    for (Job& job : jobs) by_area(job.candidates);
+    if (search)
       std::stable_sort(jobs.begin(), jobs.end(),
                        [](const Job& x, const Job& y) { return x.candidates.size() < y.candidates.size(); });
   }
-  std::vector<int> dropped;
-  int shrunk = 0;
-  for (Job& job : jobs) {
-    bool ok = false;
+  std::vector<Job*> left;
+  int shrunk = 0, narrowed = 0;
+  auto place = [&](Job& job) {
     for (Candidate& c : job.candidates) {
-      const int f = pairs_[job.pair - 1].side[c.side][0];
+      const int f = glued_.glued[job.glued].sides[c.side].front().face;
       PolygonGrid& tabs = tab_grids[piece_of_[f]];
       if (tabs.overlaps(c.polygon)) continue;
       tabs.add(c.polygon);
       shrunk += !c.full;
-      tab_of[job.pair - 1][c.side] = PlacedTab{std::move(c.polygon), c.height};
-      ok = true;
-      break;
+      narrowed += c.narrow;
+      tab_of[job.glued][c.side] = PlacedTab{std::move(c.polygon), c.height};
+      return true;
     }
-    if (!ok) dropped.push_back(job.pair);
+    return false;
+  };
+  for (Job& job : jobs)
+    if (!place(job)) left.push_back(&job);
+  std::vector<int> dropped;
+  for (Job* job : left) {
+    job->candidates.clear();
+    if (search)
+      for (const auto& [t0, t1] : kNarrowSpans)
+        for (int side : job->sides) candidates_on(job->glued, side, t0, t1, job->candidates);
+    by_area(job->candidates);
+    if (!place(*job)) dropped.push_back(job->glued + 1);
   }
   std::sort(dropped.begin(), dropped.end());
   sheets_.tabs_dropped = static_cast<int>(dropped.size());
   sheets_.tabs_shrunk = shrunk;
+  sheets_.tabs_narrowed = narrowed;
   // A slit: both sides of the cut are on one piece and meet at one corner, a narrow wedge between them (the
   // angle deficit of a nearly flat vertex). No tab fits there on either side, however small.
   int slits = 0;
   for (int id : dropped) {
-    const auto [f, k] = pairs_[id - 1].side[0];
-    const auto [g, j] = pairs_[id - 1].side[1];
-    if (piece_of_[f] != piece_of_[g]) continue;
-    const double tol = 1e-6 * std::max(1.0, (C(f, k + 1) - C(f, k)).norm());
-    slits += (C(f, k) - C(g, j + 1)).norm() <= tol || (C(f, k + 1) - C(g, j)).norm() <= tol;
+    const GluedEdge& ge = glued_.glued[id - 1];
+    if (piece_of_[ge.sides[0].front().face] != piece_of_[ge.sides[1].front().face]) continue;
+    const Vec2 a = ge.base[0][0] * s, b = ge.base[0][1] * s, c = ge.base[1][0] * s, d = ge.base[1][1] * s;
+    const double tol = 1e-6 * std::max(1.0, (b - a).norm());
+    slits += (a - d).norm() <= tol || (b - c).norm() <= tol;
   }
   sheets_.tabs_dropped_slits = slits;
   if (!dropped.empty()) {
     std::string list;
     for (size_t i = 0; i < dropped.size() && i < 12; ++i) list += (i ? ", " : "") + std::to_string(dropped[i]);
     if (dropped.size() > 12) list += ", ...";
-    std::string text = std::to_string(dropped.size()) + " of " + std::to_string(pairs_.size() * (opt_.tabs == TabMode::Both ? 2 : 1)) +
+    const size_t wanted = glued_.glued.size() * (opt_.tabs == TabMode::Both ? 2 : 1);
+    std::string text = std::to_string(dropped.size()) + " of " + std::to_string(wanted) +
                        " glue tab(s) left out for lack of room (edges " + list + "); their ids are still printed on both sides";
     if (slits > 0)
       text += "; " + std::to_string(slits) + " of them close a narrow slit (both sides meet at one corner): join those edge to "
               "edge with tape on the back";
     const int others = static_cast<int>(dropped.size()) - slits;
-    if (others * 10 > static_cast<int>(pairs_.size()))
+    if (others * 10 > static_cast<int>(glued_.glued.size()))
       text += opt_.size_mode == SizeMode::Fit ? "; a larger size (--height MM with --oversize split) leaves room for more"
                                               : "; a larger size leaves room for more";
     sheets_.warnings.push_back(text);

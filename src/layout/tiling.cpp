@@ -34,6 +34,8 @@ void Layouter::tile_piece(const Local& l, int piece) {
         if (seg_in(s)) page.cuts.push_back(s);
       for (const auto& f : full.folds)
         if (seg_in(f.line)) page.folds.push_back(f);
+      for (const auto& s : full.leaders)
+        if (seg_in(s)) page.leaders.push_back(s);
       for (const auto& t : full.tabs) {
         Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
         for (const Vec2& p : t.polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);

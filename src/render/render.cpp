@@ -153,7 +153,9 @@ bool glued_face_corners(const Mesh& mesh, const Tab& t, std::array<Vec2, 3>& out
   for (int k = 0; k < 3; ++k) (mesh.faces[g][k] == va ? ia : mesh.faces[g][k] == vb ? ib : ic) = k;
   if (ia < 0 || ib < 0 || ic < 0) return false;
   const Vec3 A = mesh.positions[va], B = mesh.positions[vb], C = mesh.positions[mesh.faces[g][ic]];
-  const Vec2 a = t.polygon[0], b = t.polygon[1];
+  // The mesh edge under the tab (its base may be only part of it).
+  const bool edge_given = (t.edge.b - t.edge.a).norm() > 0;
+  const Vec2 a = edge_given ? t.edge.a : t.polygon[0], b = edge_given ? t.edge.b : t.polygon[1];
   const double len3 = (B - A).norm(), len2 = (b - a).norm();
   if (len3 <= 0 || len2 <= 0) return false;
   const double s = len2 / len3;
@@ -210,6 +212,9 @@ void draw_page(cairo_t* cr, const Page& page, const Profile& prof, TextCache& te
   for (const FoldLine& f : page.folds)
     (f.kind == FoldKind::Mountain ? mountain : f.kind == FoldKind::Valley ? valley : tab_fold).push_back(&f.line);
   for (const Segment& s : page.cuts) cuts.push_back(&s);
+  std::vector<const Segment*> leaders;
+  for (const Segment& s : page.leaders) leaders.push_back(&s);
+  stroke_segments(cr, leaders, prof.crop_mark);  // thin, like a crop mark: it points, it is not cut
   stroke_segments(cr, tab_fold, prof.tab_fold);
   stroke_segments(cr, valley, prof.valley);
   stroke_segments(cr, mountain, prof.mountain);

@@ -1,0 +1,246 @@
+#include "layout/layouter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "layout/geometry2d.h"
+#include "layout/labels.h"
+
+namespace flowfold::layout_detail {
+
+namespace {
+
+using Box = std::array<Vec2, 4>;
+
+/// True when every corner of the box lies inside the convex polygon (either orientation), `inset` mm in.
+bool box_inside(const Box& box, const std::vector<Vec2>& poly, double inset) {
+  double area = 0;
+  for (size_t i = 0; i < poly.size(); ++i) area += cross2(Vec2(0, 0), poly[i], poly[(i + 1) % poly.size()]);
+  const double sign = area >= 0 ? 1 : -1;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vec2& p = poly[i];
+    const Vec2& q = poly[(i + 1) % poly.size()];
+    const double len = (q - p).norm();
+    if (len <= 0) continue;
+    for (const Vec2& c : box)
+      if (sign * cross2(p, q, c) / len < inset) return false;
+  }
+  return true;
+}
+
+/// The text box with baseline direction u, "up" direction n, bottom edge centred at `base`.
+Box text_box(const Vec2& base, const Vec2& u, const Vec2& n, double w, double h) {
+  return {base - u * (w / 2), base + u * (w / 2), base + u * (w / 2) + n * h, base - u * (w / 2) + n * h};
+}
+
+/// `box` grown by `d` mm on every side.
+Box grown(const Box& box, double d) {
+  const Vec2 u = (box[1] - box[0]).normalized(), n = (box[3] - box[0]).normalized();
+  return {box[0] - (u + n) * d, box[1] + (u - n) * d, box[2] + (u + n) * d, box[3] + (n - u) * d};
+}
+
+bool overlaps_any(const Box& box, const std::vector<Box>& others) {
+  const std::vector<Vec2> b(box.begin(), box.end());
+  for (const Box& o : others)
+    if (convex_overlap(b, std::vector<Vec2>(o.begin(), o.end()))) return true;
+  return false;
+}
+
+struct Fitted {
+  LabelDraft label;
+  Box box;
+};
+
+/// Fits a label of `text` into `region` (convex) clear of the boxes `avoid`: baseline along u, text up
+/// along n, bottom edge on the line through `base` pushed up by `lift` × height + `lift_fixed`. Shrinks
+/// from `start` down to `smallest` (never below it).
+std::optional<Fitted> fit_label(const std::string& text, const Vec2& base, const Vec2& u, const Vec2& n, double start,
+                                double smallest, double lift, double lift_fixed, const std::vector<Vec2>& region,
+                                const std::vector<Box>& avoid) {
+  for (double h = std::max(start, smallest);; h *= 0.85) {
+    if (h < smallest * 0.999) h = smallest;
+    const double w = estimate_text_width(text, h);
+    const Vec2 bottom = base + n * (lift * h + lift_fixed);
+    const Box box = text_box(bottom, u, n, w, h);
+    if (box_inside(box, region, 0.1) && !overlaps_any(box, avoid))
+      return Fitted{{text, bottom + n * (h / 2), u, h, w * 1.05, LabelKind::EdgeId}, box};
+    if (h <= smallest) return std::nullopt;
+  }
+}
+
+/// One side of a glued edge on its piece, waiting for its id.
+struct IdSlot {
+  int glued, side;
+};
+
+}  // namespace
+
+void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vector<PolygonGrid>& grids,
+                                 std::vector<PolygonGrid>& tab_grids, std::vector<Draft>& drafts) {
+  auto C = [&](int f, int k) -> Vec2 { return net_->corners[f][k % 3] * s; };
+  const double floor_h = cap_height_mm(opt_.min_font);
+  const int np = static_cast<int>(net_->pieces.size());
+  // Per face: the label boxes inside it (its piece name, ids), which other labels there must keep clear of.
+  std::vector<std::vector<Box>> in_face(net_->num_faces());
+  sheets_.ids_on_tabs = sheets_.ids_in_faces = sheets_.ids_outside = sheets_.ids_crowded = 0;
+  std::vector<int> crowded(np, 0);
+
+  for (int p = 0; p < np; ++p) {
+    const NetPiece& piece = net_->pieces[p];
+    Draft& d = drafts[p];
+    // Piece label in the face with the largest incircle.
+    int best = -1;
+    double best_r = 0;
+    Vec2 best_c(0, 0);
+    for (int f : piece.faces) {
+      const Vec2 a = C(f, 0), b = C(f, 1), c = C(f, 2);
+      const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm(), per = la + lb + lc;
+      if (per <= 0) continue;
+      const double r = std::abs(cross2(a, b, c)) / per;
+      if (r > best_r) best_r = r, best = f, best_c = (a * la + b * lb + c * lc) / per;
+    }
+    if (best >= 0) {
+      const std::string name = piece_name(p);
+      const double k = estimate_text_width(name, 1.0);
+      const double h = std::min(10.0, 0.9 * best_r / std::sqrt(1 + k * k));
+      d.labels.push_back({name, best_c, Vec2(1, 0), h, k * h * 1.05, LabelKind::Piece});
+      in_face[best].push_back(text_box(best_c - Vec2(0, h / 2), Vec2(1, 0), Vec2(0, 1), k * h, h));
+    }
+
+    // Each glued side on this piece, in the order its first member is met.
+    std::vector<IdSlot> waiting;
+    for (int f : piece.faces)
+      for (int k = 0; k < 3; ++k) {
+        const int gi = glued_.glued_of[topo_.face_edge[f][k]];
+        if (gi < 0) continue;
+        for (int side = 0; side < 2; ++side)
+          if (glued_.glued[gi].sides[side].front() == EdgeSide{f, k}) waiting.push_back({gi, side});
+      }
+
+    // On the tab, reading away from the edge.
+    std::vector<IdSlot> no_tab;
+    for (const IdSlot& slot : waiting) {
+      const auto& tab = tab_of[slot.glued][slot.side];
+      const std::string text = edge_id_text(slot.glued + 1);
+      if (tab) {
+        const Vec2 a = tab->polygon[0], b = tab->polygon[1];
+        const Vec2 u = (b - a).normalized(), n_in(-u.y(), u.x());
+        // Centred a little off the fold first; then low on the tab and off its middle (a triangle clipped to a
+        // small corner angle has its room to one side).
+        std::optional<Fitted> fit;
+        for (const auto& [t, lift] : {std::pair{0.5, 0.12 * tab->height}, std::pair{0.5, 0.25}, std::pair{0.4, 0.25},
+                                      std::pair{0.6, 0.25}, std::pair{0.3, 0.25}, std::pair{0.7, 0.25}})
+          if (!fit) fit = fit_label(text, a + (b - a) * t, -u, -n_in, std::min(3.0, 0.5 * tab->height), floor_h, 0, lift,
+                                    tab->polygon, {});
+        if (fit) {
+          d.labels.push_back(fit->label);
+          ++sheets_.ids_on_tabs;
+          continue;
+        }
+      }
+      no_tab.push_back(slot);
+    }
+
+    // Inside a face along the edge: first in the part of the face nearest the edge (edge to incenter), where
+    // the ids of one face never meet; then anywhere in the face clear of its other labels.
+    auto longest_member = [&](const IdSlot& slot) {
+      const auto& members = glued_.glued[slot.glued].sides[slot.side];
+      EdgeSide m = members.front();
+      for (const EdgeSide& x : members)
+        if ((C(x.face, x.k + 1) - C(x.face, x.k)).norm() > (C(m.face, m.k + 1) - C(m.face, m.k)).norm()) m = x;
+      return m;
+    };
+    auto fit_in_face = [&](const IdSlot& slot, bool near_edge) -> bool {
+      const std::string text = edge_id_text(slot.glued + 1);
+      const auto& members = glued_.glued[slot.glued].sides[slot.side];
+      std::vector<EdgeSide> order = {longest_member(slot)};
+      for (const EdgeSide& x : members)
+        if (!(x == order[0])) order.push_back(x);
+      for (const EdgeSide& m : order) {
+        const Vec2 a = C(m.face, m.k), b = C(m.face, m.k + 1), c = C(m.face, m.k + 2);
+        const double len = (b - a).norm();
+        if (!(len > 0)) continue;
+        const Vec2 u = (b - a) / len, n_in(-u.y(), u.x());
+        const double la = (b - c).norm(), lb = (c - a).norm(), per = la + lb + len;
+        const Vec2 incenter = (a * la + b * lb + c * len) / per;
+        const std::vector<Vec2> region = near_edge ? std::vector<Vec2>{a, b, incenter} : std::vector<Vec2>{a, b, c};
+        // Near the edge, its bottom clear of the line's ink; anywhere in the face, also off its middle.
+        static constexpr double kAlong[] = {0.5, 0.35, 0.65};
+        for (int i = 0; i < (near_edge ? 1 : 3); ++i) {
+          const double t = kAlong[i];
+          const auto fit = fit_label(text, a + (b - a) * t, u, n_in, std::min(3.0, 0.25 * len), floor_h, 0.1, 0.2,
+                                     region, in_face[m.face]);
+          if (fit) {
+            drafts[p].labels.push_back(fit->label);
+            in_face[m.face].push_back(fit->box);
+            ++sheets_.ids_in_faces;
+            return true;
+          }
+        }
+      }
+      return false;
+    };
+    // Just outside the cut, clear of the piece, its tabs and the ids already out there, with a leader when
+    // it stands off the edge.
+    auto fit_outside = [&](const IdSlot& slot) -> bool {
+      const GluedEdge& ge = glued_.glued[slot.glued];
+      const Vec2 A = ge.base[slot.side][0] * s, B = ge.base[slot.side][1] * s;
+      const double len = (B - A).norm();
+      if (!(len > 0)) return false;
+      const Vec2 u = (B - A) / len, n_out(u.y(), -u.x());
+      const std::string text = edge_id_text(slot.glued + 1);
+      const double w = estimate_text_width(text, floor_h);
+      for (double gap : {0.3, 0.9, 1.8, 3.0})
+        for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) {
+          const Vec2 at = A + (B - A) * t, bottom = at + n_out * gap;
+          const Box box = text_box(bottom, -u, n_out, w, floor_h);
+          const Box clear = grown(box, 0.25);
+          const std::vector<Vec2> poly(clear.begin(), clear.end());
+          if (grids[p].overlaps(poly) || tab_grids[p].overlaps(poly)) continue;
+          const bool leader = gap > 0.5;
+          if (leader) {
+            const Vec2 from = at + n_out * 0.05, to = bottom - n_out * 0.25;
+            const Vec2 side = u * 0.1;
+            const std::vector<Vec2> line = {from - side, from + side, to + side, to - side};
+            if (grids[p].overlaps(line) || tab_grids[p].overlaps(line)) continue;
+            drafts[p].leaders.push_back({at, bottom});
+          }
+          tab_grids[p].add(poly);
+          drafts[p].labels.push_back({text, bottom + n_out * (floor_h / 2), -u, floor_h, w * 1.05, LabelKind::EdgeId});
+          drafts[p].extra_ink.insert(drafts[p].extra_ink.end(), box.begin(), box.end());
+          ++sheets_.ids_outside;
+          return true;
+        }
+      return false;
+    };
+    std::vector<IdSlot> rest, last;
+    for (const IdSlot& slot : no_tab)
+      if (!fit_in_face(slot, true)) rest.push_back(slot);
+    for (const IdSlot& slot : rest)
+      if (!fit_in_face(slot, false) && !fit_outside(slot)) last.push_back(slot);
+    // No room at the floor anywhere: at the floor in the face all the same (a number over a line still reads;
+    // a smaller one does not), and reported.
+    for (const IdSlot& slot : last) {
+      const EdgeSide m = longest_member(slot);
+      const Vec2 a = C(m.face, m.k), b = C(m.face, m.k + 1);
+      const Vec2 u = (b - a).normalized(), n_in(-u.y(), u.x());
+      const std::string text = edge_id_text(slot.glued + 1);
+      drafts[p].labels.push_back({text, 0.5 * (a + b) + n_in * (0.75 * floor_h + 0.15), u, floor_h,
+                                  estimate_text_width(text, floor_h) * 1.05, LabelKind::EdgeId});
+      ++crowded[p];
+      ++sheets_.ids_crowded;
+    }
+  }
+  if (sheets_.ids_crowded > 0) {
+    std::string names;
+    int listed = 0;
+    for (int p = 0; p < np; ++p)
+      if (crowded[p] > 0 && listed++ < 12) names += (names.empty() ? "" : ", ") + piece_name(p) + " (" + std::to_string(crowded[p]) + ")";
+    if (listed > 12) names += ", ...";
+    sheets_.warnings.push_back(std::to_string(sheets_.ids_crowded) + " edge id(s) have no room at " +
+                               format_number(opt_.min_font, opt_.min_font == std::floor(opt_.min_font) ? 0 : 1) + " pt and are printed over other lines, on piece(s) " + names +
+                               "; a larger size gives them room");
+  }
+}
+
+}  // namespace flowfold::layout_detail

@@ -1,0 +1,136 @@
+// Readable edge ids and a tab on every glued edge, read back from the files a user gets: the PDF's text
+// (font sizes from its text matrices, via qpdf) and the print SVG's tab fills and cut strokes.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/cli_support.h"
+#include "support/test_models.h"
+
+namespace {
+
+using flowfold::test::fetched_model;
+using flowfold::test::read_file;
+using flowfold::test::run_command;
+using flowfold::test::run_flowfold;
+using flowfold::test::scratch_dir;
+
+std::string example(const std::string& name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
+
+/// The text of a PDF string operand sequence: "(12)Tj" or "[(6)36(.)]TJ" → "12", "6.".
+std::string shown_text(const std::string& line) {
+  std::string out;
+  bool in = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (!in) {
+      if (c == '(') in = true;
+      continue;
+    }
+    if (c == '\\' && i + 1 < line.size()) out += line[++i];
+    else if (c == ')') in = false;
+    else out += c;
+  }
+  return out;
+}
+
+/// Font sizes (pt) of the edge ids of a PDF written by flowfold: every text run made of digits with an
+/// optional trailing '.', its size the length of its text matrix's first row (the page matrix is unscaled).
+std::vector<double> edge_id_sizes(const std::string& pdf) {
+  const std::string qdf = pdf + ".qdf";
+  REQUIRE(run_command("qpdf --qdf --object-streams=disable '" + pdf + "' '" + qdf + "'").code == 0);
+  std::istringstream in(read_file(qdf));
+  const std::regex tm(R"(^(-?[0-9.e-]+) (-?[0-9.e-]+) (-?[0-9.e-]+) (-?[0-9.e-]+) (-?[0-9.e-]+) (-?[0-9.e-]+) Tm$)");
+  const std::regex id("^[0-9]+\\.?$");
+  std::vector<double> sizes;
+  double size = 0, tf = 1;
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, m, tm)) size = std::hypot(std::stod(m[1]), std::stod(m[2]));
+    else if (line.size() > 3 && line.compare(line.size() - 3, 3, " Tf") == 0) tf = std::stod(line.substr(line.rfind(' ', line.size() - 4) + 1));
+    else if ((line.ends_with("Tj") || line.ends_with("TJ")) && std::regex_match(shown_text(line), id))
+      sizes.push_back(size * tf);
+  }
+  return sizes;
+}
+
+double median(std::vector<double> v) {
+  REQUIRE_FALSE(v.empty());
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+/// Glue tabs (sub-paths of the tab fill) and edge ids written to a print SVG page: the tab colour of the
+/// print profile is #E0E0E0, drawn as one filled path.
+int svg_tab_count(const std::string& svg) {
+  int tabs = 0;
+  const std::regex path("<path[^>]*fill:rgb\\(87\\.843137%,87\\.843137%,87\\.843137%\\)[^>]*d=\"([^\"]*)\"");
+  for (std::sregex_iterator it(svg.begin(), svg.end(), path), end; it != end; ++it)
+    tabs += static_cast<int>(std::count((*it)[1].first, (*it)[1].second, 'Z'));
+  return tabs;
+}
+
+}  // namespace
+
+TEST_CASE("edge ids in the PDF are never below --min-font (6 pt by default, 8 when asked)") {
+  const auto dir = scratch_dir("labels_pdf");
+  const std::string ico = example("icosphere.obj");
+  for (const auto& [args, floor] : std::vector<std::pair<std::string, double>>{{"", 6.0}, {" --height 120", 6.0},
+                                                                               {" --min-font 8", 8.0}}) {
+    const std::string pdf = (dir / "ico.pdf").string();
+    const auto r = run_flowfold("'" + ico + "' -o '" + pdf + "'" + args);
+    REQUIRE_MESSAGE(r.code == 0, r.out);
+    const std::vector<double> sizes = edge_id_sizes(pdf);
+    CAPTURE(args);
+    CHECK(sizes.size() >= 100);  // 320 faces: well over a hundred glued edges, two ids each
+    CHECK(median(sizes) >= floor - 1e-3);
+    CHECK(*std::min_element(sizes.begin(), sizes.end()) >= floor * 0.98);  // the renderer's width cap
+  }
+}
+
+TEST_CASE("bunny decimated to 1 000 faces at 150 mm: ids at the floor and tabs on 95 % of glued edges but slits, read from the files") {
+  const std::string bunny = fetched_model("bunny/bunny.obj");
+  if (bunny.empty()) {
+    MESSAGE("FLOWFOLD_TEST_MODELS not set: skipped");
+    return;
+  }
+  const auto dir = scratch_dir("labels_bunny");
+  const std::string small = (dir / "bunny1000.obj").string();
+  REQUIRE(run_flowfold("decimate '" + bunny + "' --faces 1000 -o '" + small + "'").code == 0);
+  const std::string pdf = (dir / "b.pdf").string(), svg = (dir / "b.svg").string();
+  const auto r = run_flowfold("'" + small + "' -o '" + pdf + "' --height 150 --oversize split");
+  REQUIRE_MESSAGE(r.code == 0, r.out);
+  const std::vector<double> sizes = edge_id_sizes(pdf);
+  CHECK(median(sizes) >= 6 - 1e-3);
+  // Glued edges from the title block, tabs from the SVG pages.
+  const std::string text = run_command("pdftotext -l 1 '" + pdf + "' -").out;
+  std::smatch m;
+  REQUIRE(std::regex_search(text, m, std::regex("([0-9]+) glued edges")));
+  const int glued = std::stoi(m[1]);
+  CHECK(static_cast<int>(sizes.size()) == 2 * glued);  // each id on both sides of its edge
+  REQUIRE(run_flowfold("'" + small + "' -o '" + svg + "' --height 150 --oversize split").code == 0);
+  int tabs = 0;
+  for (int page = 1;; ++page) {
+    const auto file = dir / ("b-" + std::to_string(page) + ".svg");  // several pages: OUT-1.svg, OUT-2.svg, ...
+    if (!std::filesystem::exists(file)) break;
+    tabs += svg_tab_count(read_file(file));
+  }
+  // Slits (both sides of a cut on one piece, meeting at a corner of a nearly flat vertex: a wedge of its
+  // angle deficit, a degree or two on a smooth scan) leave no room for any tab and are counted apart; the
+  // run names them. Every other glued edge gets its tab, 95 % of them at least.
+  int slits = 0, left_out = 0;
+  if (std::regex_search(r.out, m, std::regex("([0-9]+) of [0-9]+ glue tab\\(s\\) left out"))) left_out = std::stoi(m[1]);
+  if (std::regex_search(r.out, m, std::regex("([0-9]+) of them close a narrow slit"))) slits = std::stoi(m[1]);
+  CAPTURE(glued);
+  CAPTURE(tabs);
+  CAPTURE(slits);
+  CHECK(tabs + left_out == glued);
+  CHECK(tabs >= 0.95 * (glued - slits));
+  CHECK(tabs >= 0.75 * glued);
+}
