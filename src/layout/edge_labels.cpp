@@ -39,11 +39,14 @@ Box grown(const Box& box, double d) {
   return {box[0] - (u + n) * d, box[1] + (u - n) * d, box[2] + (u + n) * d, box[3] + (n - u) * d};
 }
 
-bool overlaps_any(const Box& box, const std::vector<Box>& others) {
-  const std::vector<Vec2> b(box.begin(), box.end());
-  for (const Box& o : others)
-    if (convex_overlap(b, std::vector<Vec2>(o.begin(), o.end()))) return true;
-  return false;
+std::vector<Vec2> polygon(const Box& box) { return {box.begin(), box.end()}; }
+
+/// The ink of a drawn line: a thin rectangle along it, `half` mm to each side.
+std::vector<Vec2> line_ink(const Segment& s, double half) {
+  const Vec2 d = s.b - s.a;
+  const double len = d.norm();
+  const Vec2 u = len > 0 ? Vec2(d / len) : Vec2(1, 0), n(-u.y(), u.x());
+  return {s.a - u * half - n * half, s.b + u * half - n * half, s.b + u * half + n * half, s.a - u * half + n * half};
 }
 
 struct Fitted {
@@ -54,15 +57,16 @@ struct Fitted {
 /// Fits a label of `text` into `region` (convex) clear of the boxes `avoid`: baseline along u, text up
 /// along n, bottom edge on the line through `base` pushed up by `lift` × height + `lift_fixed`. Shrinks
 /// from `start` down to `smallest` (never below it).
+template <class Clear>
 std::optional<Fitted> fit_label(const std::string& text, const Vec2& base, const Vec2& u, const Vec2& n, double start,
                                 double smallest, double lift, double lift_fixed, const std::vector<Vec2>& region,
-                                const std::vector<Box>& avoid) {
+                                const Clear& clear) {
   for (double h = std::max(start, smallest);; h *= 0.85) {
     if (h < smallest * 0.999) h = smallest;
     const double w = estimate_text_width(text, h);
     const Vec2 bottom = base + n * (lift * h + lift_fixed);
     const Box box = text_box(bottom, u, n, w, h);
-    if (box_inside(box, region, 0.1) && !overlaps_any(box, avoid))
+    if (box_inside(box, region, 0.1) && clear(box))
       return Fitted{{text, bottom + n * (h / 2), u, h, w * 1.05, LabelKind::EdgeId}, box};
     if (h <= smallest) return std::nullopt;
   }
@@ -80,14 +84,30 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
   auto C = [&](int f, int k) -> Vec2 { return net_->corners[f][k % 3] * s; };
   const double floor_h = cap_height_mm(opt_.min_font);
   const int np = static_cast<int>(net_->pieces.size());
-  // Per face: the label boxes inside it (its piece name, ids), which other labels there must keep clear of.
-  std::vector<std::vector<Box>> in_face(net_->num_faces());
   sheets_.ids_on_tabs = sheets_.ids_in_faces = sheets_.ids_outside = sheets_.ids_crowded = 0;
   std::vector<int> crowded(np, 0);
 
   for (int p = 0; p < np; ++p) {
     const NetPiece& piece = net_->pieces[p];
     Draft& d = drafts[p];
+    // Ids inside the piece keep clear of its drawn lines (cuts, tab outlines, folds: not the flat hinges, so
+    // an id may span the faces of a flat region) and of the labels placed before them.
+    Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+    double edge_sum = 0;
+    for (const auto& t : d.faces)
+      for (int k = 0; k < 3; ++k) lo = lo.cwiseMin(t[k]), hi = hi.cwiseMax(t[k]), edge_sum += (t[(k + 1) % 3] - t[k]).norm();
+    const double cell = std::max(edge_sum / std::max<double>(1, 3.0 * d.faces.size()), 0.5);
+    lo -= Vec2(1, 1), hi += Vec2(1, 1);
+    PolygonGrid lines(lo, hi, cell), labels(lo, hi, cell);
+    for (const Segment& seg : d.cuts) lines.add(line_ink(seg, 0.15));
+    for (const FoldLine& f : d.folds) lines.add(line_ink(f.line, 0.15));
+    auto clear_inside = [&](const Box& box) {
+      const std::vector<Vec2> b = polygon(box);
+      if (lines.overlaps(b) || labels.overlaps(b)) return false;
+      // Its centre on the piece: with no line crossed, the whole box is.
+      const Vec2 c = 0.5 * (box[0] + box[2]);
+      return grids[p].overlaps({c + Vec2(-0.01, -0.01), c + Vec2(0.01, -0.01), c + Vec2(0.01, 0.01), c + Vec2(-0.01, 0.01)});
+    };
     // Piece label in the face with the largest incircle.
     int best = -1;
     double best_r = 0;
@@ -104,7 +124,7 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
       const double k = estimate_text_width(name, 1.0);
       const double h = std::min(10.0, 0.9 * best_r / std::sqrt(1 + k * k));
       d.labels.push_back({name, best_c, Vec2(1, 0), h, k * h * 1.05, LabelKind::Piece});
-      in_face[best].push_back(text_box(best_c - Vec2(0, h / 2), Vec2(1, 0), Vec2(0, 1), k * h, h));
+      labels.add(polygon(text_box(best_c - Vec2(0, h / 2), Vec2(1, 0), Vec2(0, 1), k * h, h)));
     }
 
     // Each glued side on this piece, in the order its first member is met.
@@ -131,7 +151,7 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
         for (const auto& [t, lift] : {std::pair{0.5, 0.12 * tab->height}, std::pair{0.5, 0.25}, std::pair{0.4, 0.25},
                                       std::pair{0.6, 0.25}, std::pair{0.3, 0.25}, std::pair{0.7, 0.25}})
           if (!fit) fit = fit_label(text, a + (b - a) * t, -u, -n_in, std::min(3.0, 0.5 * tab->height), floor_h, 0, lift,
-                                    tab->polygon, {});
+                                    tab->polygon, [](const Box&) { return true; });
         if (fit) {
           d.labels.push_back(fit->label);
           ++sheets_.ids_on_tabs;
@@ -141,8 +161,7 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
       no_tab.push_back(slot);
     }
 
-    // Inside a face along the edge: first in the part of the face nearest the edge (edge to incenter), where
-    // the ids of one face never meet; then anywhere in the face clear of its other labels.
+    // Inside the piece along the edge:
     auto longest_member = [&](const IdSlot& slot) {
       const auto& members = glued_.glued[slot.glued].sides[slot.side];
       EdgeSide m = members.front();
@@ -150,35 +169,45 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
         if ((C(x.face, x.k + 1) - C(x.face, x.k)).norm() > (C(m.face, m.k + 1) - C(m.face, m.k)).norm()) m = x;
       return m;
     };
-    auto fit_in_face = [&](const IdSlot& slot, bool near_edge) -> bool {
+    auto place_inside = [&](const Fitted& fit) {
+      drafts[p].labels.push_back(fit.label);
+      labels.add(polygon(fit.box));
+      ++sheets_.ids_in_faces;
+      return true;
+    };
+    // First in the part of a face nearest the edge (edge to incenter), where the ids of one face never meet.
+    auto fit_near_edge = [&](const IdSlot& slot) -> bool {
       const std::string text = edge_id_text(slot.glued + 1);
-      const auto& members = glued_.glued[slot.glued].sides[slot.side];
-      std::vector<EdgeSide> order = {longest_member(slot)};
-      for (const EdgeSide& x : members)
-        if (!(x == order[0])) order.push_back(x);
-      for (const EdgeSide& m : order) {
-        const Vec2 a = C(m.face, m.k), b = C(m.face, m.k + 1), c = C(m.face, m.k + 2);
-        const double len = (b - a).norm();
-        if (!(len > 0)) continue;
-        const Vec2 u = (b - a) / len, n_in(-u.y(), u.x());
-        const double la = (b - c).norm(), lb = (c - a).norm(), per = la + lb + len;
-        const Vec2 incenter = (a * la + b * lb + c * len) / per;
-        const std::vector<Vec2> region = near_edge ? std::vector<Vec2>{a, b, incenter} : std::vector<Vec2>{a, b, c};
-        // Near the edge, its bottom clear of the line's ink; anywhere in the face, also off its middle.
-        static constexpr double kAlong[] = {0.5, 0.35, 0.65};
-        for (int i = 0; i < (near_edge ? 1 : 3); ++i) {
-          const double t = kAlong[i];
-          const auto fit = fit_label(text, a + (b - a) * t, u, n_in, std::min(3.0, 0.25 * len), floor_h, 0.1, 0.2,
-                                     region, in_face[m.face]);
-          if (fit) {
-            drafts[p].labels.push_back(fit->label);
-            in_face[m.face].push_back(fit->box);
-            ++sheets_.ids_in_faces;
-            return true;
+      const EdgeSide m = longest_member(slot);
+      const Vec2 a = C(m.face, m.k), b = C(m.face, m.k + 1), c = C(m.face, m.k + 2);
+      const double len = (b - a).norm();
+      if (!(len > 0)) return false;
+      const Vec2 u = (b - a) / len, n_in(-u.y(), u.x());
+      const double la = (b - c).norm(), lb = (c - a).norm(), per = la + lb + len;
+      const Vec2 incenter = (a * la + b * lb + c * len) / per;
+      const auto fit = fit_label(text, 0.5 * (a + b), u, n_in, std::min(3.0, 0.25 * len), floor_h, 0.1, 0.2,
+                                 {a, b, incenter}, [&](const Box& box) { return !labels.overlaps(polygon(box)); });
+      return fit && place_inside(*fit);
+    };
+    // Then anywhere near the edge on the piece, across flat hinges, clear of lines and labels.
+    auto fit_in_piece = [&](const IdSlot& slot) -> bool {
+      const std::string text = edge_id_text(slot.glued + 1);
+      const GluedEdge& ge = glued_.glued[slot.glued];
+      const Vec2 A = ge.base[slot.side][0] * s, B = ge.base[slot.side][1] * s;
+      const double len = (B - A).norm();
+      if (!(len > 0)) return false;
+      const Vec2 u = (B - A) / len, n_in(-u.y(), u.x());
+      for (double h = std::max(std::min(3.0, 0.25 * len), floor_h);; h = std::max(h * 0.85, floor_h)) {
+        const double w = estimate_text_width(text, h);
+        for (double gap : {0.25, 0.6, 1.2, 2.0})
+          for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) {
+            const Vec2 bottom = A + (B - A) * t + n_in * gap;
+            const Box box = text_box(bottom, u, n_in, w, h);
+            if (clear_inside(box))
+              return place_inside({{text, bottom + n_in * (h / 2), u, h, w * 1.05, LabelKind::EdgeId}, box});
           }
-        }
+        if (h <= floor_h) return false;
       }
-      return false;
     };
     // Just outside the cut, clear of the piece, its tabs and the ids already out there, with a leader when
     // it stands off the edge.
@@ -215,9 +244,9 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
     };
     std::vector<IdSlot> rest, last;
     for (const IdSlot& slot : no_tab)
-      if (!fit_in_face(slot, true)) rest.push_back(slot);
+      if (!fit_near_edge(slot)) rest.push_back(slot);
     for (const IdSlot& slot : rest)
-      if (!fit_in_face(slot, false) && !fit_outside(slot)) last.push_back(slot);
+      if (!fit_in_piece(slot) && !fit_outside(slot)) last.push_back(slot);
     // No room at the floor anywhere: at the floor in the face all the same (a number over a line still reads;
     // a smaller one does not), and reported.
     for (const IdSlot& slot : last) {

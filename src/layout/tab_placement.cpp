@@ -29,7 +29,6 @@ TabPlan Layouter::place_tabs(double s, const std::vector<PolygonGrid>& grids, st
   // edges with the fewest candidates clear of their piece choose first, so an edge with no alternative is
   // not blocked by the tab of one that had many. What is left without a tab then tries tabs on part of its
   // edge only (kNarrowSpans), between the tabs already placed.
-  TabPlan tab_of(glued_.glued.size());
   const double max_angle = opt_.tab_angle * kPi / 180;
   const bool search = opt_.tab_placement == TabPlacement::Search;
   struct Candidate {
@@ -105,32 +104,67 @@ TabPlan Layouter::place_tabs(double s, const std::vector<PolygonGrid>& grids, st
       std::stable_sort(jobs.begin(), jobs.end(),
                        [](const Job& x, const Job& y) { return x.candidates.size() < y.candidates.size(); });
   }
-  std::vector<Job*> left;
-  int shrunk = 0, narrowed = 0;
-  auto place = [&](Job& job) {
-    for (Candidate& c : job.candidates) {
-      const int f = glued_.glued[job.glued].sides[c.side].front().face;
-      PolygonGrid& tabs = tab_grids[piece_of_[f]];
-      if (tabs.overlaps(c.polygon)) continue;
-      tabs.add(c.polygon);
-      shrunk += !c.full;
-      narrowed += c.narrow;
-      tab_of[job.glued][c.side] = PlacedTab{std::move(c.polygon), c.height};
-      return true;
-    }
-    return false;
+  // One placement of every job in `order`: each takes its largest candidate clear of the tabs placed before
+  // it, else (searching) its largest narrowed one, computed once when first needed.
+  std::vector<std::vector<Candidate>> narrow(jobs.size());
+  std::vector<char> narrow_done(jobs.size(), 0);
+  struct Attempt {
+    TabPlan tab_of;
+    std::vector<PolygonGrid> grids;
+    std::vector<int> dropped;  // job indices
+    int shrunk = 0, narrowed = 0;
   };
-  for (Job& job : jobs)
-    if (!place(job)) left.push_back(&job);
-  std::vector<int> dropped;
-  for (Job* job : left) {
-    job->candidates.clear();
-    if (search)
-      for (const auto& [t0, t1] : kNarrowSpans)
-        for (int side : job->sides) candidates_on(job->glued, side, t0, t1, job->candidates);
-    by_area(job->candidates);
-    if (!place(*job)) dropped.push_back(job->glued + 1);
+  const std::vector<PolygonGrid> empty_grids = tab_grids;
+  auto attempt = [&](const std::vector<int>& order) {
+    Attempt a{TabPlan(glued_.glued.size()), empty_grids, {}, 0, 0};
+    auto take = [&](const Job& job, const std::vector<Candidate>& candidates) {
+      for (const Candidate& c : candidates) {
+        const int f = glued_.glued[job.glued].sides[c.side].front().face;
+        PolygonGrid& tabs = a.grids[piece_of_[f]];
+        if (tabs.overlaps(c.polygon)) continue;
+        tabs.add(c.polygon);
+        a.shrunk += !c.full;
+        a.narrowed += c.narrow;
+        a.tab_of[job.glued][c.side] = PlacedTab{c.polygon, c.height};
+        return true;
+      }
+      return false;
+    };
+    std::vector<int> left;
+    for (int j : order)
+      if (!take(jobs[j], jobs[j].candidates)) left.push_back(j);
+    for (int j : left) {
+      if (!narrow_done[j] && search) {
+        for (const auto& [t0, t1] : kNarrowSpans)
+          for (int side : jobs[j].sides) candidates_on(jobs[j].glued, side, t0, t1, narrow[j]);
+        by_area(narrow[j]);
+      }
+      narrow_done[j] = 1;
+      if (!take(jobs[j], narrow[j])) a.dropped.push_back(j);
+    }
+    return a;
+  };
+  // A job left out may have lost its room to a neighbour that had other choices: place the left-out ones
+  // first and the rest after them, a few times, keeping the placement that leaves out the fewest.
+  std::vector<int> order(jobs.size());
+  for (size_t j = 0; j < jobs.size(); ++j) order[j] = static_cast<int>(j);
+  Attempt best = attempt(order);
+  for (int round = 0; round < 3 && search && !best.dropped.empty(); ++round) {
+    std::vector<char> first(jobs.size(), 0);
+    for (int j : best.dropped) first[j] = 1;
+    std::vector<int> again = best.dropped;
+    for (int j : order)
+      if (!first[j]) again.push_back(j);
+    Attempt next = attempt(again);
+    if (next.dropped.size() >= best.dropped.size()) break;
+    best = std::move(next);
+    order = std::move(again);
   }
+  TabPlan tab_of = std::move(best.tab_of);
+  tab_grids = std::move(best.grids);
+  const int shrunk = best.shrunk, narrowed = best.narrowed;
+  std::vector<int> dropped;
+  for (int j : best.dropped) dropped.push_back(jobs[j].glued + 1);
   std::sort(dropped.begin(), dropped.end());
   sheets_.tabs_dropped = static_cast<int>(dropped.size());
   sheets_.tabs_shrunk = shrunk;
