@@ -5,13 +5,14 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 #include "core/error.h"
 #include "core/file_extension.h"
+#include "core/read_file.h"
 #include "mesh/readers.h"
 #include "mesh/text_scan.h"
+#include "mesh/validate.h"
 
 namespace flowfold {
 
@@ -109,19 +110,14 @@ std::string utf16_to_utf8(std::string bytes) {
 }
 
 std::string read_whole_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw InputError(path, "no such file");
-  if (fs::is_directory(st)) throw InputError(path, "is a directory, not a model file");
-  uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw InputError(path, "cannot read: " + ec.message());
-  if (size > kMaxFileBytes) throw InputError(path, "file larger than 2 GiB");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open for reading");
-  std::string bytes(static_cast<size_t>(size), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  if (static_cast<uintmax_t>(in.gcount()) != size) throw InputError(path, "read error");
+  FileRead r = read_regular_file(path, kMaxFileBytes);
+  if (!r.error.empty()) throw InputError(path, r.error);
+  return std::move(r.bytes);
+}
+
+std::string without_utf8_bom(std::string bytes) {
+  // docs/formats.md allows a UTF-8 byte order mark before any text format; no reader need know of it.
+  if (bytes.size() >= 3 && bytes.compare(0, 3, "\xEF\xBB\xBF") == 0) bytes.erase(0, 3);
   return bytes;
 }
 
@@ -150,7 +146,7 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options, LoadInfo& in
   if (!(options.weld_tolerance >= 0) || !std::isfinite(options.weld_tolerance) || options.weld_tolerance >= 1)
     throw UsageError("weld tolerance must be in [0, 1), relative to the bounding-box diagonal");
   std::string bytes = io::read_whole_file(path);
-  bytes = io::utf16_to_utf8(std::move(bytes));
+  bytes = io::without_utf8_bom(io::utf16_to_utf8(std::move(bytes)));
   if (bytes.empty()) throw InputError(path, "empty file");
   io::Format format = io::detect_format(bytes, path);
   io::ReadContext context{path, std::filesystem::path(path).parent_path().string()};
@@ -166,7 +162,12 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options, LoadInfo& in
   info.points = read.points;
   info.line_segments = read.line_segments;
   info.warnings = std::move(read.warnings);
-  info.weld = weld_vertices(mesh, options.weld_tolerance);
+  // Far outside the sizes flowfold computes with (validate.h), a relative tolerance's squared distances
+  // overflow or underflow: weld exact matches only and let validation refuse the model by its size.
+  const BoundingBox box = bounding_box(mesh.positions);
+  const double extent = box.empty() ? 0.0 : (box.max - box.min).maxCoeff();
+  const bool sane = !(extent > kMaxModelExtent || (extent > 0 && extent < kMinModelExtent));
+  info.weld = weld_vertices(mesh, sane ? options.weld_tolerance : 0.0);
   return mesh;
 }
 

@@ -9,11 +9,12 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/error.h"
+#include "core/json_depth.h"
+#include "core/read_file.h"
 #include "mesh/readers.h"
 #include "mesh/safe_path.h"
 #include "mesh/text_scan.h"
@@ -26,15 +27,20 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 // More triangles than this after instancing by nodes is a hostile file (or one we could never unfold anyway).
-constexpr size_t kMaxTriangles = size_t{20} << 20;
+constexpr size_t kMaxTriangles = size_t{8} << 20;
 constexpr int kMaxNodeDepth = 256;
 // Node instances visited: a node listed many times as a child of a node listed many times multiplies.
 constexpr size_t kMaxNodeVisits = size_t{1} << 16;
+// Elements of accessors without a bufferView (zeros a sparse part may override) have no bytes behind them,
+// so a tiny file could claim billions: all of them together, over every instance that reads them, may
+// number at most this or 16 per byte of the file, whichever is larger.
 constexpr size_t kMaxUnbackedElements = size_t{1} << 22;
+constexpr size_t kUnbackedElementsPerByte = 16;
 
 struct Access {
   const ReadContext* context;
   std::string root;  // canonical model folder, empty when no external files are allowed
+  std::set<std::string> buffer_files;  // canonical paths of the external buffers (check_json)
 };
 
 bool fs_file_exists(const std::string& path, void* user) {
@@ -55,16 +61,18 @@ bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::strin
     if (err) *err += "file not found or outside the model's folder: " + path + "\n";
     return false;
   }
+  // Only buffers are read here. An external image is read (once, and only if a face shows it) by the print
+  // stage from Material::texture_path; tinygltf keeps its uri when this read fails.
   std::error_code ec;
-  uintmax_t size = fs::file_size(path, ec);
-  if (ec || size > (uintmax_t{2} << 30)) {
-    if (err) *err += "cannot read " + path + "\n";
+  const Access& a = *static_cast<Access*>(user);
+  if (!a.buffer_files.count(fs::weakly_canonical(path, ec).string())) return false;
+  FileRead r = read_regular_file(path, uintmax_t{2} << 30);
+  if (!r.error.empty()) {
+    if (err) *err += "cannot read " + path + ": " + r.error + "\n";
     return false;
   }
-  std::ifstream in(path, std::ios::binary);
-  out->resize(static_cast<size_t>(size));
-  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
-  return static_cast<uintmax_t>(in.gcount()) == size;
+  out->assign(r.bytes.begin(), r.bytes.end());
+  return true;
 }
 
 bool fs_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
@@ -72,12 +80,48 @@ bool fs_write(std::string* err, const std::string&, const std::vector<unsigned c
   return false;
 }
 
+// What embedded images may keep: the bytes of the images a material's base colour shows, in all no more than
+// the file and its buffers hold (several image entries on one large bufferView would each copy it).
+struct ImageBudget {
+  std::vector<char> used;  // per image index: a material's base-colour texture shows it
+  uint64_t left = 0;
+};
+
 // Keeps the encoded bytes; decoding untrusted images is the print stage's business (and only if it needs them).
-bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                      const unsigned char* bytes, int size, void*) {
-  image->image.assign(bytes, bytes + size);
+bool keep_image_bytes(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                      const unsigned char* bytes, int size, void* user) {
+  ImageBudget& budget = *static_cast<ImageBudget*>(user);
   image->as_is = true;
+  if (index < 0 || index >= static_cast<int>(budget.used.size()) || !budget.used[index] || size <= 0) return true;
+  if (static_cast<uint64_t>(size) > budget.left) {
+    if (err) *err += "embedded images copy more bytes than the file and its buffers hold\n";
+    return false;
+  }
+  budget.left -= static_cast<uint64_t>(size);
+  image->image.assign(bytes, bytes + size);
   return true;
+}
+
+// Which images a material's base-colour texture shows (the only ones whose bytes are kept).
+std::vector<char> base_color_images(const Json& j) {
+  std::vector<char> used(j.contains("images") && j["images"].is_array() ? j["images"].size() : 0, 0);
+  if (!j.contains("materials") || !j["materials"].is_array() || !j.contains("textures") || !j["textures"].is_array())
+    return used;
+  const Json& textures = j["textures"];
+  for (const Json& m : j["materials"]) {
+    if (!m.is_object() || !m.contains("pbrMetallicRoughness")) continue;
+    const Json& pbr = m["pbrMetallicRoughness"];
+    if (!pbr.is_object() || !pbr.contains("baseColorTexture") || !pbr["baseColorTexture"].is_object()) continue;
+    const Json& info = pbr["baseColorTexture"];
+    if (!info.contains("index") || !info["index"].is_number_integer()) continue;
+    const int64_t t = info["index"].get<int64_t>();
+    if (t < 0 || t >= static_cast<int64_t>(textures.size()) || !textures[t].is_object()) continue;
+    const Json& tex = textures[t];
+    if (!tex.contains("source") || !tex["source"].is_number_integer()) continue;
+    const int64_t src = tex["source"].get<int64_t>();
+    if (src >= 0 && src < static_cast<int64_t>(used.size())) used[src] = 1;
+  }
+  return used;
 }
 
 // The JSON chunk of a GLB (for our checks before tinygltf sees the file).
@@ -100,8 +144,52 @@ std::string_view glb_json(std::string_view bytes, const std::string& path) {
 
 bool is_data_uri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
 
-// Our checks on the raw JSON: references and required extensions, before tinygltf resolves anything.
-void check_json(std::string_view text, const ReadContext& context) {
+// Extensions a file may require that we honour (texture transform, quantized attributes read as any
+// component type) or that only change shading a paper model cannot show (unlit).
+const std::set<std::string>& understood_extensions() {
+  static const std::set<std::string> kUnderstood = {"KHR_texture_transform", "KHR_mesh_quantization",
+                                                     "KHR_materials_unlit"};
+  return kUnderstood;
+}
+
+uint64_t json_size(const Json& object, const char* key) {
+  if (!object.is_object() || !object.contains(key)) return 0;
+  const Json& v = object[key];
+  return v.is_number_unsigned() ? v.get<uint64_t>() : v.is_number_integer() && v.get<int64_t>() >= 0 ? v.get<uint64_t>() : 0;
+}
+
+// tinygltf hands an image's bufferView to the image callback without checking it against its buffer; the
+// declared byteLength is what tinygltf makes the buffer hold, so the check can be made on the JSON.
+void check_image_views(const Json& j, const ReadContext& context) {
+  if (!j.contains("images") || !j["images"].is_array()) return;
+  const Json empty = Json::array();
+  const Json& views = j.contains("bufferViews") && j["bufferViews"].is_array() ? j["bufferViews"] : empty;
+  const Json& buffers = j.contains("buffers") && j["buffers"].is_array() ? j["buffers"] : empty;
+  for (size_t i = 0; i < j["images"].size(); ++i) {
+    const Json& image = j["images"][i];
+    if (!image.is_object() || !image.contains("bufferView") || !image["bufferView"].is_number_integer()) continue;
+    const int64_t v = image["bufferView"].get<int64_t>();
+    if (v < 0 || v >= static_cast<int64_t>(views.size()) || !views[v].is_object()) continue;  // tinygltf refuses
+    const Json& view = views[v];
+    const int64_t b = view.contains("buffer") && view["buffer"].is_number_integer() ? view["buffer"].get<int64_t>() : -1;
+    if (b < 0 || b >= static_cast<int64_t>(buffers.size())) continue;  // tinygltf refuses
+    const uint64_t offset = json_size(view, "byteOffset"), length = json_size(view, "byteLength");
+    const uint64_t room = json_size(buffers[b], "byteLength");
+    if (offset > room || length > room - offset)
+      throw InputError(context.path, "image " + std::to_string(i) + ": bufferView " + std::to_string(v) +
+                                         " (" + std::to_string(offset) + " + " + std::to_string(length) +
+                                         " bytes) lies outside buffer " + std::to_string(b) + " (" +
+                                         std::to_string(room) + " bytes)");
+  }
+}
+
+// Our checks on the raw JSON. Fills `buffer_files` with the canonical paths of the external buffers (the only
+// external files read while loading: images are the print stage's). `text_bytes`: the whole file's size.
+void check_json(std::string_view text, uint64_t text_bytes, const ReadContext& context,
+                std::set<std::string>& buffer_files, ImageBudget& images) {
+  if (size_t at = json_too_deep_at(text); at != std::string_view::npos)
+    throw InputError(context.path, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (at byte " +
+                                       std::to_string(at) + ")");
   Json j = Json::parse(text.begin(), text.end(), nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw InputError(context.path, "not valid glTF JSON");
   if (!j.contains("asset")) throw InputError(context.path, "glTF without \"asset\" (not a glTF 2.0 file)");
@@ -109,18 +197,24 @@ void check_json(std::string_view text, const ReadContext& context) {
     const Json& v = j["asset"]["version"];
     std::string version = v.is_string() ? v.get<std::string>() : v.dump();
     if (version.empty() || version[0] != '2')
-      throw InputError(context.path, "glTF version " + version + " is not supported, only glTF 2.0 (convert it, "
+      throw InputError(context.path, "glTF version " + printable(version) + " is not supported, only glTF 2.0 (convert it, "
                                      "e.g. with Blender or gltf-pipeline)");
   }
   static const std::set<std::string> kUnreadable = {"KHR_draco_mesh_compression", "EXT_meshopt_compression",
                                                      "KHR_meshopt_compression"};
-  for (const char* key : {"extensionsRequired", "extensionsUsed"}) {
-    if (!j.contains(key) || !j[key].is_array()) continue;
-    for (const Json& e : j[key])
-      if (e.is_string() && kUnreadable.count(e.get<std::string>()) && std::string(key) == "extensionsRequired")
-        throw InputError(context.path, "uses the compression extension " + e.get<std::string>() +
+  if (j.contains("extensionsRequired") && j["extensionsRequired"].is_array())
+    for (const Json& e : j["extensionsRequired"]) {
+      if (!e.is_string()) continue;
+      const std::string name = e.get<std::string>();
+      if (kUnreadable.count(name))
+        throw InputError(context.path, "uses the compression extension " + name +
                                            ", which flowfold cannot read; export the model uncompressed");
-  }
+      // The glTF specification: a loader must refuse a file requiring an extension it does not support.
+      if (!understood_extensions().count(name))
+        throw InputError(context.path, "requires the glTF extension " + printable(name) +
+                                           ", which flowfold does not support");
+    }
+  check_image_views(j, context);
   // tinygltf skips a mesh whose primitives are not an array, which left only "without any triangles".
   if (j.contains("meshes") && j["meshes"].is_array())
     for (size_t m = 0; m < j["meshes"].size(); ++m) {
@@ -129,22 +223,36 @@ void check_json(std::string_view text, const ReadContext& context) {
         throw InputError(context.path, "invalid glTF: mesh " + std::to_string(m) + ": \"primitives\" must be an array (found: " +
                                            mesh["primitives"].type_name() + ")");
     }
+  uint64_t claimed = 0, held = text_bytes;
   for (const char* key : {"buffers", "images"}) {
     if (!j.contains(key) || !j[key].is_array()) continue;
     int index = 0;
     for (const Json& b : j[key]) {
       ++index;
+      if (std::string(key) == "buffers") claimed += json_size(b, "byteLength");
       if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
       const std::string uri = b["uri"].get<std::string>();
       if (is_data_uri(uri)) continue;
       const std::string file = resolve_reference(context.path, context.folder, uri, true);  // throws when it escapes
+      if (std::string(key) == "images") continue;
       // A missing image is a warning later (the face gets its base colour); a missing buffer is the geometry.
       std::error_code ec;
-      if (std::string(key) == "buffers" && !std::filesystem::exists(file, ec))
+      if (!std::filesystem::exists(file, ec))
         throw InputError(context.path, "buffer " + std::to_string(index - 1) + " refers to \"" + printable(uri) +
                                            "\", which is not in the model's folder");
+      const std::string identity = fs::weakly_canonical(file, ec).string();
+      if (buffer_files.insert(identity).second) held += fs::file_size(identity, ec);
     }
   }
+  // Each buffer is held in memory as long as it says it is; honest files list each source once, so all of them
+  // together never claim more than the file and its distinct buffer files hold (a file naming itself as a
+  // buffer thousands of times does).
+  if (claimed > held)
+    throw InputError(context.path, "buffers claim " + std::to_string(claimed) + " bytes, more than the file and its " +
+                                       std::to_string(buffer_files.size()) + " distinct buffer files hold (" +
+                                       std::to_string(held) + " bytes)");
+  images.used = base_color_images(j);
+  images.left = held;
 }
 
 // ---- accessors ----
@@ -194,7 +302,9 @@ int component_size(int type) {
 
 class Reader {
  public:
-  Reader(const tinygltf::Model& model, const std::string& path) : model_(model), path_(path) {}
+  Reader(const tinygltf::Model& model, const std::string& path, size_t file_bytes)
+      : model_(model), path_(path),
+        unbacked_left_(std::max(kMaxUnbackedElements, kUnbackedElementsPerByte * file_bytes)) {}
 
   [[noreturn]] void fail(const std::string& why) const { throw InputError(path_, why); }
 
@@ -248,8 +358,11 @@ class Reader {
       // No buffer view: zeros, possibly overridden by a sparse part. Bound the allocation by the file.
       if (!acc.sparse.isSparse) fail(what + ": accessor " + std::to_string(index) + " has no data");
       // Nothing in the file backs these elements, so a small file could claim billions: keep it modest.
-      if (count > kMaxUnbackedElements)
-        fail(what + ": accessor without a bufferView claims " + std::to_string(count) + " elements");
+      if (count > unbacked_left_)
+        fail(what + ": accessor " + std::to_string(index) + " without a bufferView claims " + std::to_string(count) +
+             " elements, more than the " + std::to_string(unbacked_left_) +
+             " this file may still decode without data behind them");
+      unbacked_left_ -= count;
       out.assign(count * ncomp, 0.0);
     }
     if (acc.sparse.isSparse) {
@@ -278,6 +391,7 @@ class Reader {
  private:
   const tinygltf::Model& model_;
   const std::string& path_;
+  mutable size_t unbacked_left_;
 };
 
 Eigen::Matrix4d node_matrix(const tinygltf::Node& node) {
@@ -522,9 +636,10 @@ void convert_materials(const tinygltf::Model& model, const ReadContext& context,
 
 ReadResult read_gltf(std::string_view bytes, bool binary, const ReadContext& context) {
   if (bytes.size() > 0xFFFFFFF0u) throw InputError(context.path, "glTF file too large");
-  check_json(binary ? glb_json(bytes, context.path) : bytes, context);
+  Access access{&context, {}, {}};
+  ImageBudget images;
+  check_json(binary ? glb_json(bytes, context.path) : bytes, bytes.size(), context, access.buffer_files, images);
 
-  Access access{&context, {}};
   if (!context.folder.empty()) {
     std::error_code ec;
     access.root = fs::weakly_canonical(fs::absolute(context.folder, ec), ec).string();
@@ -532,7 +647,7 @@ ReadResult read_gltf(std::string_view bytes, bool binary, const ReadContext& con
   }
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({&fs_file_exists, &fs_expand, &fs_read, &fs_write, &access});
-  loader.SetImageLoader(&keep_image_bytes, nullptr);
+  loader.SetImageLoader(&keep_image_bytes, &images);
   tinygltf::Model model;
   std::string err, warn;
   const std::string base = context.folder.empty() ? "" : access.root;
@@ -543,10 +658,12 @@ ReadResult read_gltf(std::string_view bytes, bool binary, const ReadContext& con
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     std::replace(err.begin(), err.end(), '\n', ';');
+    // One line of reasonable length, whatever tinygltf quoted from the file.
+    if (err.size() > 300) err = err.substr(0, 300) + "...";
     throw InputError(context.path, "invalid glTF: " + (err.empty() ? std::string("tinygltf refused it") : err));
   }
   ReadResult result;
-  Reader reader(model, context.path);
+  Reader reader(model, context.path, bytes.size());
   convert_materials(model, context, result);
   Builder builder{model, reader, result, {}};
   std::vector<int> path;

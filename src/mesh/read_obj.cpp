@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "core/error.h"
 #include "mesh/polygon.h"
@@ -23,6 +24,8 @@ struct ObjState {
   int polygons = 0;
   bool any_uv = false;
   int skipped_faces = 0;
+  std::set<std::string> mtl_named;  // references as written, each resolved once
+  std::set<std::string> mtl_read;   // canonical paths: each material library is read once, however often named
 
   [[noreturn]] void fail(int line_no, const std::string& why) const {
     throw InputError(context.path, "line " + std::to_string(line_no) + ": " + why);
@@ -70,13 +73,16 @@ int material_for(ObjState& s, const std::string& name) {
 }
 
 void read_mtl(ObjState& s, const std::string& reference) {
+  if (!s.mtl_named.insert(reference).second) return;  // named again: nothing new to resolve or read
   std::string path = resolve_reference(s.context.path, s.context.folder, reference, false);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     s.result.warnings.push_back("material library \"" + reference + "\" not found; materials left default");
     return;
   }
-  std::string text = read_whole_file(path);
+  const std::string identity = std::filesystem::weakly_canonical(path, ec).string();
+  if (!s.mtl_read.insert(ec ? path : identity).second) return;
+  std::string text = without_utf8_bom(read_whole_file(path));
   std::string mtl_prefix = reference;
   for (char& c : mtl_prefix)
     if (c == '\\') c = '/';
@@ -141,7 +147,7 @@ void parse_corner(ObjState& s, int line_no, std::string_view token, int& v, int&
 }  // namespace
 
 ReadResult read_obj(std::string_view text, const ReadContext& context) {
-  ObjState s{context, {}, {}, {}, -1, 0, false, 0};
+  ObjState s{context, {}, {}, {}, -1, 0, false, 0, {}, {}};
   Mesh& mesh = s.result.mesh;
   size_t pos = 0;
   int line_no = 0;

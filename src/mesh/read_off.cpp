@@ -74,7 +74,9 @@ ReadResult read_off(std::string_view text, const ReadContext& context) {
   next_int("edge count");
   // Each vertex needs at least 6 bytes of text ("0 0 0\n"), each face 8: check before allocating.
   if (nv < 0 || nf < 0) fail("negative counts");
-  if (nv * 6 > static_cast<int64_t>(tokens.remaining()) || nf * 8 > static_cast<int64_t>(tokens.remaining()))
+  // Divided, not multiplied: a count near 2^63 must not overflow into a small product.
+  const int64_t room = static_cast<int64_t>(tokens.remaining());
+  if (nv > room / 6 || nf > room / 8)
     fail("counts (" + std::to_string(nv) + " vertices, " + std::to_string(nf) +
          " faces) larger than the file can hold");
   ReadResult result;

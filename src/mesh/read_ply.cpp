@@ -239,6 +239,8 @@ ReadResult read_ply(std::string_view bytes, const ReadContext& context) {
       if (pu >= 0 && pv >= 0) uv_mode_vertex = 1;
     }
     if (is_face && pidx < 0) throw InputError(path, "PLY face element without vertex_indices");
+    // An element without properties holds no bytes, so its count is unchecked by the file size: never loop on it.
+    if (e.properties.empty()) continue;
     if (e.name == "edge") result.line_segments += e.count;
     for (int64_t i = 0; i < e.count; ++i) {
       Vec3 p = Vec3::Zero();

@@ -47,11 +47,14 @@ ReadResult read_off(std::string_view bytes, const ReadContext& context);
 /// glTF JSON (`binary` false) or GLB (`binary` true), through tinygltf with our own file access and checks.
 ReadResult read_gltf(std::string_view bytes, bool binary, const ReadContext& context);
 
-/// Reads a whole file (refusing directories and files over 2 GiB). \throw InputError naming `path`.
+/// Reads a whole file (refusing directories, devices and files over 2 GiB). \throw InputError naming `path`.
 std::string read_whole_file(const std::string& path);
 
 /// Text saved as UTF-16 (with a byte order mark) becomes ASCII/UTF-8; other bytes are returned unchanged.
 std::string utf16_to_utf8(std::string bytes);
+
+/// `bytes` without a leading UTF-8 byte order mark.
+std::string without_utf8_bom(std::string bytes);
 
 /// Dispatches to the reader of `format`. \throw InputError for kUnknown.
 ReadResult read_format(std::string_view bytes, Format format, const ReadContext& context);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "core/error.h"
@@ -363,8 +364,12 @@ void orient(Mesh& mesh, const Topology& topo, const std::vector<int>& comp, int 
 
 }  // namespace
 
+bool MeshReport::extent_out_of_range() const {
+  return input_extent > kMaxModelExtent || (input_extent > 0 && input_extent < kMinModelExtent);
+}
+
 bool MeshReport::unfoldable() const {
-  return faces > 0 && non_manifold_edges_left == 0 && non_manifold_vertices_left == 0 && orientable &&
+  return !extent_out_of_range() && faces > 0 && non_manifold_edges_left == 0 && non_manifold_vertices_left == 0 && orientable &&
          non_finite_vertices == 0;
 }
 
@@ -372,6 +377,12 @@ std::string MeshReport::problem() const {
   if (non_finite_vertices > 0)
     return std::to_string(non_finite_vertices) + " vertices with NaN or infinite coordinates (first: vertex " +
            std::to_string(first_non_finite_vertex) + ")";
+  if (extent_out_of_range()) {
+    char text[160];
+    std::snprintf(text, sizeof text, "the model's largest side is %.3g, outside the %g to %g flowfold computes with; "
+                  "scale the model", input_extent, kMinModelExtent, kMaxModelExtent);
+    return text;
+  }
   if (faces == 0) return "no faces left to unfold";
   if (non_manifold_edges_left > 0)
     return std::to_string(non_manifold_edges_left) + " non-manifold edges, shared by more than two faces, that "
@@ -397,6 +408,7 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
     r.bbox.min = r.bbox.min.cwiseMin(p);
     r.bbox.max = r.bbox.max.cwiseMax(p);
   }
+  if (!mesh.positions.empty() && r.bbox.min.x() <= r.bbox.max.x()) r.input_extent = (r.bbox.max - r.bbox.min).maxCoeff();
   // Work on a copy when only reporting, so the analysis below sees the repaired faces either way.
   Mesh scratch;
   Mesh& m = options.repair ? mesh : (scratch = mesh);

@@ -29,6 +29,13 @@ struct ComponentReport {
 };
 
 /// What validate_mesh found (counts before repair) and what it did. Face ids are input ids (Mesh::face_id).
+/// The sizes flowfold computes with: a model whose largest bounding-box side lies outside [kMinModelExtent,
+/// kMaxModelExtent] is refused by name (exit 4) rather than computed wrongly: the overlap index keeps 2D boxes
+/// as floats (up to 3.4e38), and lengths to the fourth power (squared areas in the flows and predicates) must
+/// stay inside the range of doubles. Scale such a model in the modeller.
+constexpr double kMinModelExtent = 1e-30;
+constexpr double kMaxModelExtent = 1e30;
+
 struct MeshReport {
   int vertices = 0, faces = 0, edges = 0;  ///< after repair
   int boundary_edges = 0, boundary_loops = 0;
@@ -66,6 +73,10 @@ struct MeshReport {
 
   /// True when the surface can be unfolded: faces left, manifold, orientable (after the cuts), finite.
   bool unfoldable() const;
+  /// Largest side of the box the input's finite vertices span (before repair); 0 without vertices.
+  double input_extent = 0;
+  /// Whether input_extent is outside [kMinModelExtent, kMaxModelExtent] (a model with some extent).
+  bool extent_out_of_range() const;
   /// Why it cannot be unfolded (count and first offending element), empty when it can.
   std::string problem() const;
 };

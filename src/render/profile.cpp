@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/read_file.h"
 
 namespace flowfold {
 
@@ -178,11 +179,10 @@ Profile load_profile(const std::string& name_or_path) {
     p.name = name_or_path;
     return p;
   }
-  std::ifstream in(name_or_path, std::ios::binary);
-  if (!in) throw UsageError("cannot read profile file " + name_or_path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  Profile p = parse_profile(text.str(), name_or_path);
+  // A profile is a few hundred bytes of text: a directory, a device (/dev/zero) or anything over 1 MiB is refused.
+  FileRead file = read_regular_file(name_or_path, uintmax_t{1} << 20);
+  if (!file.error.empty()) throw UsageError("profile " + name_or_path + ": " + file.error);
+  Profile p = parse_profile(file.bytes, name_or_path);
   p.name = name_or_path;
   return p;
 }
