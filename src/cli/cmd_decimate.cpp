@@ -3,6 +3,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/output_paths.h"
 #include "mesh/decimate.h"
 #include "mesh/obj_writer.h"
 #include "mesh/validate.h"
@@ -27,6 +28,7 @@ std::function<int()> setup_decimate(CLI::App& app, const GlobalOptions& global) 
   return [args, &global] {
     LoadOptions load;
     load.weld_tolerance = args->weld_tolerance;
+    check_outputs({args->in}, {{"-o", args->out}});
     const Mesh mesh = load_valid_mesh(args->in, load);
     const Mesh reduced = decimate_mesh(mesh, {args->faces});
     write_obj(args->out, reduced, "decimated by flowfold from " + args->in);

@@ -12,6 +12,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/output_paths.h"
 #include "flow/flow.h"
 #include "flow/schedule.h"
 #include "mesh/obj_writer.h"
@@ -66,6 +67,7 @@ int run_transform(const TransformArgs& args, const GlobalOptions& global) {
   if (!(args.t_min >= 0.0) || !(args.t_max >= 0.0) || !std::isfinite(args.t_min) || !std::isfinite(args.t_max)) {
     throw UsageError("--t-min and --t-max must be positive numbers");
   }
+  check_outputs({args.path}, {{"--out", args.out}});
   Mesh mesh = load_valid_mesh(args.path);
   if (mesh.source_path.empty()) mesh.source_path = args.path;
   std::unique_ptr<Flow> flow = make_flow(*kind, mesh);

@@ -19,6 +19,7 @@
 #include "mesh/topology.h"
 #include "mesh/validate.h"
 #include "unfold/net_json.h"
+#include "core/output_paths.h"
 
 namespace flowfold::cli {
 
@@ -140,6 +141,7 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     UnfoldPolicyOptions options = to_policy_options(args->unfold);
     LoadOptions load;
     load.weld_tolerance = args->weld_tolerance;
+    check_outputs({args->path}, {{"-o", args->out}, {"--net-json", args->net_json}, {"--approx-mesh", args->approx_mesh}});
     const Mesh mesh = load_valid_mesh(args->path, load);
     const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
 

@@ -62,9 +62,9 @@ std::string cutter_svg(const Page& page, const CutterOptions& options) {
 
 RenderResult write_cutter_svg(const Sheets& sheets, const std::string& path, const CutterOptions& options) {
   RenderResult result;
-  result.files = page_file_names(path, static_cast<int>(sheets.pages.size()));
-  for (size_t i = 0; i < sheets.pages.size(); ++i)
-    write_file_atomically(result.files[i], cutter_svg(sheets.pages[i], options));
+  result.files = write_page_files(path, static_cast<int>(sheets.pages.size()), [&](int i, const std::string& tmp) {
+    write_bytes_to(tmp, cutter_svg(sheets.pages[i], options), path);
+  });
   return result;
 }
 

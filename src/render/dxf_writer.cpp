@@ -112,9 +112,8 @@ void write_page(const Page& page, const std::string& file, const DxfOptions& o) 
 
 RenderResult write_dxf(const Sheets& sheets, const std::string& path, const DxfOptions& options) {
   RenderResult result;
-  result.files = page_file_names(path, static_cast<int>(sheets.pages.size()));
-  for (size_t i = 0; i < sheets.pages.size(); ++i)
-    write_atomically(result.files[i], [&](const std::string& tmp) { write_page(sheets.pages[i], tmp, options); });
+  result.files = write_page_files(path, static_cast<int>(sheets.pages.size()),
+                                  [&](int i, const std::string& tmp) { write_page(sheets.pages[i], tmp, options); });
   return result;
 }
 

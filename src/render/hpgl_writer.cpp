@@ -52,9 +52,9 @@ std::string hpgl_program(const Page& page, const CutterOptions& options) {
 
 RenderResult write_hpgl(const Sheets& sheets, const std::string& path, const CutterOptions& options) {
   RenderResult result;
-  result.files = page_file_names(path, static_cast<int>(sheets.pages.size()));
-  for (size_t i = 0; i < sheets.pages.size(); ++i)
-    write_file_atomically(result.files[i], hpgl_program(sheets.pages[i], options));
+  result.files = write_page_files(path, static_cast<int>(sheets.pages.size()), [&](int i, const std::string& tmp) {
+    write_bytes_to(tmp, hpgl_program(sheets.pages[i], options), path);
+  });
   return result;
 }
 

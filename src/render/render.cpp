@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -294,55 +295,51 @@ void render_pdf(const Sheets& sheets, const Profile& prof, const std::string& pa
   });
 }
 
-void render_svg_page(const Page& page, const Profile& prof, const std::string& path, const TexturePainter* painter,
-                     bool tab_texture) {
-  write_atomically(path, [&](const std::string& tmp) {
-    // With the document unit set to mm, Cairo writes width="210mm" and a viewBox in the same numbers, so
-    // user units are millimetres.
-    cairo_surface_t* surface = cairo_svg_surface_create(tmp.c_str(), page.width, page.height);
-    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> guard(surface, cairo_surface_destroy);
-    check_status(cairo_surface_status(surface), path);
-    cairo_svg_surface_restrict_to_version(surface, CAIRO_SVG_VERSION_1_1);
-    cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_MM);
-    cairo_t* cr = cairo_create(surface);
-    {
-      TextCache text(cr, prof.font);
-      draw_page(cr, page, prof, text, painter, tab_texture);
-    }
-    const cairo_status_t status = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_finish(surface);
-    check_status(status, path);
-    check_status(cairo_surface_status(surface), path);
-  });
+void render_svg_page(const Page& page, const Profile& prof, const std::string& path, const std::string& tmp,
+                     const TexturePainter* painter, bool tab_texture) {
+  // With the document unit set to mm, Cairo writes width="210mm" and a viewBox in the same numbers, so
+  // user units are millimetres.
+  cairo_surface_t* surface = cairo_svg_surface_create(tmp.c_str(), page.width, page.height);
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> guard(surface, cairo_surface_destroy);
+  check_status(cairo_surface_status(surface), path);
+  cairo_svg_surface_restrict_to_version(surface, CAIRO_SVG_VERSION_1_1);
+  cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_MM);
+  cairo_t* cr = cairo_create(surface);
+  {
+    TextCache text(cr, prof.font);
+    draw_page(cr, page, prof, text, painter, tab_texture);
+  }
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  check_status(status, path);
+  check_status(cairo_surface_status(surface), path);
 }
 
-void render_png_page(const Page& page, const Profile& prof, const std::string& path, double dpi,
-                     const TexturePainter* painter, bool tab_texture) {
+void render_png_page(const Page& page, const Profile& prof, const std::string& path, const std::string& tmp,
+                     double dpi, const TexturePainter* painter, bool tab_texture) {
   const double px_per_mm = dpi / 25.4;
   const int w = std::max(1, static_cast<int>(std::lround(page.width * px_per_mm)));
   const int h = std::max(1, static_cast<int>(std::lround(page.height * px_per_mm)));
   if (static_cast<double>(w) * h > 400e6) throw UsageError("--dpi too high for this page size (over 400 megapixels)");
-  write_atomically(path, [&](const std::string& tmp) {
-    // A see-through background (print-then-cut images) needs an alpha channel.
-    cairo_surface_t* surface =
-        cairo_image_surface_create(prof.background.a < 1 ? CAIRO_FORMAT_ARGB32 : CAIRO_FORMAT_RGB24, w, h);
-    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> guard(surface, cairo_surface_destroy);
-    check_status(cairo_surface_status(surface), path);
-    cairo_t* cr = cairo_create(surface);
-    set_color(cr, prof.background);
-    cairo_paint(cr);
-    {
-      cairo_scale(cr, px_per_mm, px_per_mm);
-      TextCache text(cr, prof.font);
-      draw_page(cr, page, prof, text, painter, tab_texture);
-    }
-    const cairo_status_t status = cairo_status(cr);
-    cairo_destroy(cr);
-    check_status(status, path);
-    cairo_surface_flush(surface);
-    check_status(cairo_surface_write_to_png(surface, tmp.c_str()), path);
-  });
+  // A see-through background (print-then-cut images) needs an alpha channel.
+  cairo_surface_t* surface =
+      cairo_image_surface_create(prof.background.a < 1 ? CAIRO_FORMAT_ARGB32 : CAIRO_FORMAT_RGB24, w, h);
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> guard(surface, cairo_surface_destroy);
+  check_status(cairo_surface_status(surface), path);
+  cairo_t* cr = cairo_create(surface);
+  set_color(cr, prof.background);
+  cairo_paint(cr);
+  {
+    cairo_scale(cr, px_per_mm, px_per_mm);
+    TextCache text(cr, prof.font);
+    draw_page(cr, page, prof, text, painter, tab_texture);
+  }
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  check_status(status, path);
+  cairo_surface_flush(surface);
+  check_status(cairo_surface_write_to_png(surface, tmp.c_str()), path);
 }
 
 }  // namespace
@@ -361,6 +358,52 @@ std::vector<std::string> page_file_names(const std::string& path, int pages) {
   std::vector<std::string> names;
   for (int i = 1; i <= pages; ++i)
     names.push_back((p.parent_path() / (p.stem().string() + "-" + std::to_string(i) + p.extension().string())).string());
+  return names;
+}
+
+namespace {
+
+// Whether `file` starts as the pages flowfold writes in the format of `extension` do.
+bool looks_like_our_page(const std::string& file, const std::string& extension) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(file, ec))) return false;
+  char head[16] = {};
+  FILE* f = std::fopen(file.c_str(), "rb");
+  if (f == nullptr) return false;
+  const size_t n = std::fread(head, 1, sizeof head, f);
+  std::fclose(f);
+  const std::string start(head, n);
+  if (extension == ".svg") return start.rfind("<?xml", 0) == 0 || start.rfind("<svg", 0) == 0;
+  if (extension == ".png") return start.rfind("\x89PNG", 0) == 0;
+  if (extension == ".dxf") return start.find("SECTION") != std::string::npos;
+  if (extension == ".plt") return start.rfind("IN;", 0) == 0;
+  return false;
+}
+
+void remove_stale_pages(const std::string& path, int pages) {
+  const std::string extension = lower_extension(path);
+  std::vector<std::string> stale;
+  if (pages > 1) stale.push_back(path);
+  // The earlier run's pages continue the numbering without a gap; the first missing number ends them.
+  for (int k = pages > 1 ? pages + 1 : 1;; ++k) {
+    const std::string name = page_file_names(path, k + 1)[k - 1];
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(name, ec))) break;
+    stale.push_back(name);
+  }
+  for (const std::string& name : stale)
+    if (looks_like_our_page(name, extension)) std::remove(name.c_str());
+}
+
+}  // namespace
+
+std::vector<std::string> write_page_files(const std::string& path, int pages,
+                                          const std::function<void(int, const std::string&)>& write) {
+  const std::vector<std::string> names = page_file_names(path, pages);
+  OutputSet set;
+  for (int i = 0; i < pages; ++i) set.add(names[i], [&](const std::string& tmp) { write(i, tmp); });
+  set.commit();
+  remove_stale_pages(path, pages);
   return names;
 }
 
@@ -384,15 +427,17 @@ RenderResult render_sheets(const Sheets& sheets, const Profile& profile, const s
       break;
     case OutputFormat::Svg: {
       const auto names = page_file_names(path, static_cast<int>(sheets.pages.size()));
-      for (size_t i = 0; i < names.size(); ++i) render_svg_page(sheets.pages[i], profile, names[i], painter, options.tab_texture);
-      result.files = names;
+      result.files = write_page_files(path, static_cast<int>(names.size()), [&](int i, const std::string& tmp) {
+        render_svg_page(sheets.pages[i], profile, names[i], tmp, painter, options.tab_texture);
+      });
       break;
     }
     case OutputFormat::Png: {
       const int n = options.png_all_pages ? static_cast<int>(sheets.pages.size()) : 1;
       const auto names = page_file_names(path, n);
-      for (int i = 0; i < n; ++i) render_png_page(sheets.pages[i], profile, names[i], options.dpi, painter, options.tab_texture);
-      result.files = names;
+      result.files = write_page_files(path, n, [&](int i, const std::string& tmp) {
+        render_png_page(sheets.pages[i], profile, names[i], tmp, options.dpi, painter, options.tab_texture);
+      });
       break;
     }
   }

@@ -3,6 +3,7 @@
 // Coordinates are millimetres from the page's top-left corner (layout/sheets.h); text goes through Pango
 // (DejaVu Sans by default) with hinting off, so it scales exactly: the glyphs of the real font (embedded as
 // a subset in PDF, as glyph outline symbols in SVG). Styles come from a Profile.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,14 @@ struct RenderResult {
 /// The file names a multi-file output uses: `path` itself for one page, else "stem-1.ext", "stem-2.ext", ...
 /// beside it (out.svg → out-1.svg, out-2.svg).
 std::vector<std::string> page_file_names(const std::string& path, int pages);
+
+/// Writes a multi-file output of `pages` pages (page_file_names) as one set: `write(i, tmp)` writes page i
+/// (0-based) to a temporary, and only when every page is written are they all renamed into place (an error or
+/// a signal leaves no page of this run). Then stale pages of an earlier run with the same name are removed:
+/// `stem-K.ext` beyond the new count (and `path` itself when there are now several pages), each only when it
+/// is a regular file that starts as flowfold writes that format (SVG, PNG, DXF, HPGL). Returns the names.
+std::vector<std::string> write_page_files(const std::string& path, int pages,
+                                          const std::function<void(int page, const std::string& tmp)>& write);
 
 /// Renders every page to `path` in the format of its extension: PDF, one page per sheet, title and creator
 /// metadata set and a fixed creation date (SOURCE_DATE_EPOCH when set) so the bytes depend only on the input;
