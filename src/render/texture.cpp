@@ -84,7 +84,7 @@ cairo_surface_t* tinted(cairo_surface_t* s, const std::array<double, 3>& factor)
   for (int c = 0; c < 3; ++c)
     for (int v = 0; v < 256; ++v)
       lut[c][v] = static_cast<uint8_t>(std::lround(255 * linear_to_srgb(srgb_to_linear(v / 255.0) * std::clamp(factor[c], 0.0, 1.0))));
-  cairo_surface_flush(s);
+  // `s` is not flushed: decode_image did, and a flush would drop the JPEG mime data its other users need.
   cairo_surface_flush(t);
   const unsigned char* src = cairo_image_surface_get_data(s);
   unsigned char* dst = cairo_image_surface_get_data(t);
@@ -183,59 +183,101 @@ double srgb_to_linear(double c) {
 }
 
 TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
-  // One decode per distinct image and factor: materials sharing an image share its surface (and PDF object).
-  struct Decoded {
-    std::string path;
-    const std::vector<unsigned char>* bytes;
+  // Only materials some face uses are decoded; each distinct image is decoded once, and tinted once per
+  // distinct factor of the materials using it (materials sharing image and factor share the surface, and
+  // so the PDF object). All surfaces held together stay within kMaxTexturePixels.
+  std::vector<char> used(mesh.materials.size(), 0);
+  for (int m : mesh.face_material)
+    if (m >= 0 && m < static_cast<int>(used.size())) used[m] = 1;
+  struct Source {
+    const Material* first;          // the first material showing this image (its bytes or path)
+    cairo_surface_t* plain = nullptr;  // decoded, untinted; owned here until handed to images_
+    std::string error;
+    bool decoded = false;
+  };
+  struct Tint {
+    size_t source;
     std::array<double, 3> factor;
     cairo_surface_t* surface;
   };
-  std::vector<Decoded> decoded;
-  for (const Material& m : mesh.materials) {
+  std::vector<Source> sources;
+  std::vector<Tint> tints;
+  size_t pixels_left = kMaxTexturePixels;
+  auto pixels_of = [](cairo_surface_t* s) {
+    return static_cast<size_t>(cairo_image_surface_get_width(s)) * static_cast<size_t>(cairo_image_surface_get_height(s));
+  };
+  for (size_t mi = 0; mi < mesh.materials.size(); ++mi) {
+    const Material& m = mesh.materials[mi];
     const bool embedded = !m.texture_bytes.empty();
-    if (!embedded && m.texture_path.empty()) {
+    if (!used[mi] || (!embedded && m.texture_path.empty())) {
       surfaces_.push_back(nullptr);
       continue;
     }
-    cairo_surface_t* s = nullptr;
-    bool found = false;
-    for (const Decoded& d : decoded)
-      if (d.factor == m.texture_factor && (embedded ? d.bytes && *d.bytes == m.texture_bytes : d.path == m.texture_path)) {
-        s = d.surface, found = true;
-        break;
-      }
-    if (!found) {
-      const std::string what = embedded ? "material '" + m.name + "': embedded " +
-                                              (m.texture_mime.empty() ? std::string("image") : m.texture_mime)
-                                        : "texture " + m.texture_path;
+    const std::string what = embedded ? "material '" + m.name + "': embedded " +
+                                            (m.texture_mime.empty() ? std::string("image") : m.texture_mime)
+                                      : "texture " + m.texture_path;
+    size_t src = 0;
+    while (src < sources.size() && !(embedded ? !sources[src].first->texture_bytes.empty() &&
+                                                    sources[src].first->texture_bytes == m.texture_bytes
+                                              : sources[src].first->texture_bytes.empty() &&
+                                                    sources[src].first->texture_path == m.texture_path))
+      ++src;
+    if (src == sources.size()) sources.push_back({&m, nullptr, {}, false});
+    Source& source = sources[src];
+    const bool first_use = !source.decoded;
+    if (!source.decoded) {
+      source.decoded = true;
       std::string error;
       std::vector<unsigned char> file;
       if (!embedded) file = read_texture_file(m.texture_path, error);
-      const std::vector<unsigned char>& bytes = embedded ? m.texture_bytes : file;
       if (error.empty()) {
-        DecodedImage img = decode_image(bytes, is_white(m.texture_factor));
+        ImageDecodeOptions limits;
+        limits.max_pixels = std::min(limits.max_pixels, pixels_left);
+        // The JPEG itself can go into a PDF only untinted.
+        DecodedImage img = decode_image(embedded ? m.texture_bytes : file, is_white(m.texture_factor), limits);
         if (!img.warning.empty()) warnings_.push_back(what + ": " + img.warning);
         error = img.error;
-        s = img.surface;
-        if (s && !is_white(m.texture_factor)) {
-          cairo_surface_t* t = tinted(s, m.texture_factor);
-          cairo_surface_destroy(s);
-          s = t;
+        source.plain = img.surface;
+        if (source.plain) pixels_left -= pixels_of(source.plain);
+      }
+      source.error = error;
+    }
+    cairo_surface_t* s = nullptr;
+    // A file that cannot be decoded is warned about once, however many materials show it.
+    std::string error = first_use ? source.error : std::string();
+    if (source.plain) {
+      if (is_white(m.texture_factor)) {
+        s = source.plain;
+      } else {
+        for (const Tint& t : tints)
+          if (t.source == src && t.factor == m.texture_factor) s = t.surface;
+        if (!s && pixels_of(source.plain) > pixels_left) {
+          error = "its tinted copy would take the textures past " + std::to_string(kMaxTexturePixels >> 20) +
+                  " megapixels";
+        } else if (!s) {
+          s = tinted(source.plain, m.texture_factor);
           if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
             cairo_surface_destroy(s);
             s = nullptr;
             error = "no memory for the tinted image";
+          } else {
+            pixels_left -= pixels_of(s);
+            images_.push_back(s);
+            tints.push_back({src, m.texture_factor, s});
           }
         }
       }
-      if (!s) warnings_.push_back(what + ": " + error + "; its base colour is used instead");
-      // No cairo_surface_flush on these from here on: it drops the JPEG mime data, and flushing while a PDF
-      // holds a snapshot makes the PDF embed a fresh copy (texel() reads the pixels without it).
-      if (s) images_.push_back(s);
-      decoded.push_back({embedded ? std::string() : m.texture_path, embedded ? &m.texture_bytes : nullptr,
-                         m.texture_factor, s});
     }
+    if (!s && !error.empty()) warnings_.push_back(what + ": " + error + "; its base colour is used instead");
     surfaces_.push_back(s);
+  }
+  // An untinted decode is kept when a material shows it as it is; else it was only the tints' source.
+  // No cairo_surface_flush on kept surfaces from here on: it drops the JPEG mime data, and flushing while a
+  // PDF holds a snapshot makes the PDF embed a fresh copy (texel() reads the pixels without it).
+  for (const Source& source : sources) {
+    if (!source.plain) continue;
+    if (std::find(surfaces_.begin(), surfaces_.end(), source.plain) != surfaces_.end()) images_.push_back(source.plain);
+    else cairo_surface_destroy(source.plain);
   }
   // Cairo has one extend mode for both axes: a face only needs the mode of an axis its UVs leave [0, 1] on.
   face_extend_.assign(mesh.num_faces(), CAIRO_EXTEND_REPEAT);

@@ -17,9 +17,13 @@
 
 namespace flowfold {
 
+/// All decoded and tinted texture images of one painter together hold at most this many pixels (4 bytes
+/// each: 1 GiB); a texture past it is painted in its material's base colour, with a warning.
+constexpr size_t kMaxTexturePixels = size_t{256} << 20;
+
 class TexturePainter {
  public:
-  /// Decodes every material's texture (PNG or JPEG, embedded bytes or file). A texture that cannot be decoded
+  /// Decodes the texture of every material a face uses (PNG or JPEG, embedded bytes or file), each image once. A texture that cannot be decoded
   /// (corrupt, truncated, too large, unreadable file) falls back to the base colour, with a one-line warning
   /// naming the file (or the material, for an embedded image).
   explicit TexturePainter(const Mesh& mesh);
