@@ -9,10 +9,15 @@ namespace flowfold {
 
 namespace {
 
-std::uint64_t pack(std::int64_t ix, std::int64_t iy) {
-  // Offset into [0, 2^32) (cells are clamped to ±1e9), so no key equals kEmpty.
-  constexpr std::int64_t kOffset = std::int64_t{1} << 31;
-  return (static_cast<std::uint64_t>(ix + kOffset) << 32) | static_cast<std::uint64_t>(iy + kOffset);
+// Cell coordinates are clamped so a wild coordinate cannot overflow; far-away faces share border cells.
+constexpr double kMaxCell = (1 << 23) - 1;
+
+std::uint64_t pack(std::int64_t ix, std::int64_t iy, int piece) {
+  // 24 bits per coordinate (offset into [0, 2^24)) and 15 bits of the piece, bit 63 clear so no key equals
+  // kEmpty. Pieces 32 768 apart share keys: only a cost, since queries compare faces of one piece.
+  constexpr std::int64_t kOffset = std::int64_t{1} << 23;
+  return (static_cast<std::uint64_t>(piece & 0x7FFF) << 48) | (static_cast<std::uint64_t>(ix + kOffset) << 24) |
+         static_cast<std::uint64_t>(iy + kOffset);
 }
 std::uint64_t mix(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -20,8 +25,6 @@ std::uint64_t mix(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 constexpr std::uint64_t kEmpty = ~0ULL;
-// Cell coordinates are clamped so a wild coordinate cannot overflow; far-away faces share border cells.
-constexpr double kMaxCell = 1.0e9;
 
 }  // namespace
 
@@ -54,8 +57,8 @@ OverlapIndex::CellRange OverlapIndex::cells_of(const Box& b) const {
   return {cell_coord(b.x0), cell_coord(b.y0), cell_coord(b.x1), cell_coord(b.y1)};
 }
 
-const OverlapIndex::Cell* OverlapIndex::find_hashed_cell(std::int64_t ix, std::int64_t iy) const {
-  const std::uint64_t key = pack(ix, iy);
+const OverlapIndex::Cell* OverlapIndex::find_hashed_cell(std::int64_t ix, std::int64_t iy, int piece) const {
+  const std::uint64_t key = pack(ix, iy, piece);
   const size_t m = keys_.size() - 1;
   for (size_t i = mix(key) & m;; i = (i + 1) & m) {
     if (keys_[i] == key) return &cells_[slots_[i]];
@@ -65,8 +68,20 @@ const OverlapIndex::Cell* OverlapIndex::find_hashed_cell(std::int64_t ix, std::i
 
 void OverlapIndex::make_dense_window(const std::vector<int>& faces) {
   if (faces.empty()) return;
-  Box all = box_of(corners_[faces[0]]);
+  // The largest piece among `faces` (the lowest id on a tie) gets the window.
+  std::vector<int> size;
   for (int f : faces) {
+    if (piece_[f] < 0) continue;
+    if (piece_[f] >= static_cast<int>(size.size())) size.resize(piece_[f] + 1, 0);
+    ++size[piece_[f]];
+  }
+  if (size.empty()) return;
+  dense_piece_ = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  Box all = box_of(corners_[faces[0]]);
+  bool first = true;
+  for (int f : faces) {
+    if (piece_[f] != dense_piece_) continue;
+    if (first) all = box_of(corners_[f]), first = false;
     const Box b = box_of(corners_[f]);
     all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1), std::max(all.y1, b.y1)};
   }
@@ -82,9 +97,9 @@ void OverlapIndex::make_dense_window(const std::vector<int>& faces) {
   dense_.assign(static_cast<size_t>(w * h), -1);
 }
 
-OverlapIndex::Cell& OverlapIndex::cell(std::int64_t ix, std::int64_t iy) {
+OverlapIndex::Cell& OverlapIndex::cell(std::int64_t ix, std::int64_t iy, int piece) {
   const std::int64_t dx = ix - dense_x0_, dy = iy - dense_y0_;
-  if (dx >= 0 && dy >= 0 && dx < dense_w_ && dy < dense_h_) {
+  if (piece == dense_piece_ && dx >= 0 && dy >= 0 && dx < dense_w_ && dy < dense_h_) {
     int& slot = dense_[static_cast<size_t>(dy * dense_w_ + dx)];
     if (slot < 0) {
       slot = static_cast<int>(cells_.size());
@@ -106,7 +121,7 @@ OverlapIndex::Cell& OverlapIndex::cell(std::int64_t ix, std::int64_t iy) {
       slots_[i] = old_slots[j];
     }
   }
-  const std::uint64_t key = pack(ix, iy);
+  const std::uint64_t key = pack(ix, iy, piece);
   const size_t m = keys_.size() - 1;
   size_t i = mix(key) & m;
   for (; keys_[i] != kEmpty; i = (i + 1) & m)
@@ -151,14 +166,14 @@ void OverlapIndex::insert(int f) {
   boxes_[f] = stored_box(box_of(corners_[f]));
   const CellRange r = cells_of(widen(boxes_[f]));
   for (std::int64_t iy = r.iy0; iy <= r.iy1; ++iy)
-    for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) cell(ix, iy).push_back({boxes_[f], f});
+    for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) cell(ix, iy, piece_[f]).push_back({boxes_[f], f});
 }
 
 void OverlapIndex::remove(int f) {
   const CellRange r = cells_of(widen(boxes_[f]));
   for (std::int64_t iy = r.iy0; iy <= r.iy1; ++iy)
     for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) {
-      Cell& c = cell(ix, iy);  // exists: f was inserted there
+      Cell& c = cell(ix, iy, piece_[f]);  // exists: f was inserted there
       auto it = std::find_if(c.begin(), c.end(), [f](const CellEntry& e) { return e.face == f; });
       *it = c.back();
       c.pop_back();

@@ -91,23 +91,24 @@ class OverlapIndex {
   CellRange cells_of(const Box& b) const;
   // Cells inside the dense window (the first faces' extent with a margin) are found by one array read;
   // the others, where faces wander off later, through the hash.
-  const Cell* find_cell(std::int64_t ix, std::int64_t iy) const {
+  const Cell* find_cell(std::int64_t ix, std::int64_t iy, int piece) const {
     const std::int64_t dx = ix - dense_x0_, dy = iy - dense_y0_;
-    if (dx >= 0 && dy >= 0 && dx < dense_w_ && dy < dense_h_) {
+    if (piece == dense_piece_ && dx >= 0 && dy >= 0 && dx < dense_w_ && dy < dense_h_) {
       const int slot = dense_[static_cast<size_t>(dy * dense_w_ + dx)];
       return slot < 0 ? nullptr : &cells_[slot];
     }
-    return find_hashed_cell(ix, iy);
+    return find_hashed_cell(ix, iy, piece);
   }
-  const Cell* find_hashed_cell(std::int64_t ix, std::int64_t iy) const;
-  Cell& cell(std::int64_t ix, std::int64_t iy);
+  const Cell* find_hashed_cell(std::int64_t ix, std::int64_t iy, int piece) const;
+  Cell& cell(std::int64_t ix, std::int64_t iy, int piece);
   void make_dense_window(const std::vector<int>& faces);
   void insert(int f);
   void remove(int f);
   void add_pair(int f, int g);
   void remove_pair(int f, int g);
   void mark_overlapping(int f);
-  // Calls visit(g) once for every indexed face g != f whose box meets `b` (boxes touching count).
+  // Calls visit(g) once for every indexed face g != self of self's piece whose box meets `b` (boxes touching
+  // count); every caller compares faces of one piece only.
   template <class Visit>
   void query(const Box& b, int self, Visit&& visit) const;
 
@@ -124,6 +125,10 @@ class OverlapIndex {
   std::vector<std::uint64_t> keys_;
   std::vector<int> slots_;
   std::vector<Cell> cells_;
+  // Cells belong to one piece: every piece's root face is placed at the origin, so the pieces of a model with
+  // many components lie on top of each other, and shared cells made each query scan all of them (32 000
+  // tetrahedra: 168 s). The dense window serves the largest piece; the others' cells are hashed with their piece.
+  int dense_piece_ = -1;
   std::int64_t dense_x0_ = 0, dense_y0_ = 0, dense_w_ = 0, dense_h_ = 0;
   std::vector<int> dense_;  // slot in cells_ per window cell, -1 for none yet
   size_t hashed_cells_ = 0;
@@ -140,6 +145,7 @@ int count_overlaps_brute_force(const std::vector<Corners2>& corners, const std::
 template <class Visit>
 void OverlapIndex::query(const Box& b, int self, Visit&& visit) const {
   const CellRange r = cells_of(b);
+  const int piece = piece_[self];
   if (++seen_stamp_ == 0) {
     std::fill(seen_.begin(), seen_.end(), 0u);
     seen_stamp_ = 1;
@@ -149,7 +155,7 @@ void OverlapIndex::query(const Box& b, int self, Visit&& visit) const {
   const StoredBox q = stored_box(b);
   for (std::int64_t iy = r.iy0; iy <= r.iy1; ++iy)
     for (std::int64_t ix = r.ix0; ix <= r.ix1; ++ix) {
-      const Cell* c = find_cell(ix, iy);
+      const Cell* c = find_cell(ix, iy, piece);
       if (!c) continue;
       for (const CellEntry& e : *c) {
         const StoredBox& o = e.box;
