@@ -41,6 +41,10 @@ enum class Packing {
   Shelf,    ///< rows of pieces, tallest first, each row as high as its first piece
 };
 
+/// Pages one layout may have: more (a small model at --scale 300 would tile into 56 401 pages, a larger
+/// scale exhausts memory) is refused as a usage error before the pages are made.
+constexpr int kMaxPages = 2000;
+
 struct LayoutOptions {
   PaperSize paper;            ///< portrait size; `landscape` swaps it
   bool landscape = false;

@@ -1,20 +1,32 @@
 #include "layout/layouter.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "core/error.h"
 
 namespace flowfold::layout_detail {
 
 void Layouter::tile_piece(const Local& l, int piece) {
   const Rect area = area_other_;
   const double ov = opt_.tile_overlap;
+  // In doubles: an absurd size (--scale 1e6) must reach the page ceiling below, not overflow an int.
   auto count = [&](double len, double avail) {
-    return len <= avail + 1e-9 ? 1 : static_cast<int>(std::ceil((len - ov) / (avail - ov) - 1e-9));
+    return len <= avail + 1e-9 ? 1.0 : std::ceil((len - ov) / (avail - ov) - 1e-9);
   };
-  const int n_straight = count(l.w, area.width()) * count(l.h, area.height());
-  const int n_turned = count(l.h, area.width()) * count(l.w, area.height());
+  const double n_straight = count(l.w, area.width()) * count(l.h, area.height());
+  const double n_turned = count(l.h, area.width()) * count(l.w, area.height());
   const bool rotated = n_turned < n_straight;
+  const double tiles = std::min(n_straight, n_turned);
+  if (!(tiles + static_cast<double>(sheets_.pages.size()) <= kMaxPages))
+    throw UsageError("at this size piece " +
+                     (sheets_.pieces[piece].name.empty() ? std::to_string(piece + 1) : sheets_.pieces[piece].name) +
+                     " would be tiled over " +
+                     std::to_string(static_cast<long long>(std::min(tiles, 1e18))) + " pages, more than the " +
+                     std::to_string(kMaxPages) + " pages flowfold lays out; choose a smaller size");
   const double w = rotated ? l.h : l.w, h = rotated ? l.w : l.h;
-  const int nx = count(w, area.width()), ny = count(h, area.height());
+  const int nx = static_cast<int>(count(w, area.width())), ny = static_cast<int>(count(h, area.height()));
   sheets_.pieces[piece].width = w;
   sheets_.pieces[piece].height = h;
   for (int j = 0; j < ny; ++j)
