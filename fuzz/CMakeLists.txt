@@ -1,12 +1,13 @@
 # libFuzzer targets, one per reader: configure with
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DFLOWFOLD_FUZZ=ON -DFLOWFOLD_TESTS=OFF -DFLOWFOLD_BENCH=OFF
 #   cmake --build build-fuzz --target fuzz_obj ...   then   build-fuzz/fuzz/fuzz_obj -max_total_time=120 CORPUS_DIR
-# Seeds: tests/data/cube, tests/data/gltf, tests/data/fuzz.
+# Seeds: tests/data/cube, tests/data/gltf, tests/data/fuzz. Also fuzz_json_depth (the JSON depth scan against
+# nlohmann's own nesting count) and fuzz_gltf_textures (glTF with embedded images, decoded as for printing).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "FLOWFOLD_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
 endif()
 # The readers and the code they call are instrumented for coverage and checked by ASan.
-foreach(lib flowfold_core flowfold_mesh)
+foreach(lib flowfold_core flowfold_mesh flowfold_render)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 endforeach()
 foreach(format obj stl ply off gltf glb)
@@ -15,4 +16,13 @@ foreach(format obj stl ply off gltf glb)
   target_compile_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
   target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_${format} PRIVATE flowfold_mesh flowfold_core)
+endforeach()
+
+add_executable(fuzz_json_depth fuzz_json_depth.cpp)
+target_link_libraries(fuzz_json_depth PRIVATE flowfold_core nlohmann_json::nlohmann_json)
+add_executable(fuzz_gltf_textures fuzz_gltf_textures.cpp)
+target_link_libraries(fuzz_gltf_textures PRIVATE flowfold_render flowfold_mesh flowfold_core)
+foreach(target fuzz_json_depth fuzz_gltf_textures)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
