@@ -157,7 +157,7 @@ TEST_CASE("hostile corpus: every case ends by its exit code, one line naming the
       CHECK(r.err.rfind("flowfold: ", 0) == 0);
       bool names_a_file = false;
       for (const std::string& p : paths) names_a_file = names_a_file || r.err.find(p) != std::string::npos;
-      CHECK(names_a_file);
+      if (c.value("names_file", true)) CHECK(names_a_file);
       CHECK(r.err.find(c["mentions"].get<std::string>()) != std::string::npos);
     }
     CHECK(r.err.size() < 400);  // never a value echoed whole

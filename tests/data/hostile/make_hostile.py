@@ -16,9 +16,10 @@ import zlib
 CASES = []
 
 
-def case(name, args, exit_code, mentions, mb=1024, seconds=30):
+def case(name, args, exit_code, mentions, mb=1024, seconds=30, names_file=True):
+    """names_file: the error line names one of the case's paths (False for option errors, which have none)."""
     CASES.append({"name": name, "args": args, "exit": exit_code, "mentions": mentions, "mb": mb,
-                  "seconds": seconds})
+                  "seconds": seconds, "names_file": names_file})
 
 
 def write(out, name, data):
@@ -182,6 +183,17 @@ def main():
     name = "obj_mtllib_self.obj"
     write(out, name, ("mtllib" + (" " + name) * 20000 + "\n") * 4 + CUBE_OBJ)
     case(name, ["info", "{dir}/" + name], 0, "", seconds=10)
+
+    # Per-piece work sized to the piece: 32 000 separate tetrahedra (4 MB) took 168 s, all pieces' roots
+    # sharing the overlap index's cells at the origin.
+    name = "obj_tetrahedra_32000.obj"
+    write(out, name, tetrahedra_obj(32000))
+    case(name, ["{dir}/" + name, "--quiet", "--net-json", "{dir}/tets.json"], 0, "", mb=2048, seconds=90)
+    # A small model at an absurd scale: tens of thousands of tiled pages, then out of memory.
+    write(out, "small_cube.obj", CUBE_OBJ)
+    for scale in ("3000", "1e7"):
+        case("scale_%s_pages" % scale, ["{dir}/small_cube.obj", "--quiet", "--scale", scale, "-o", "{dir}/big.pdf"],
+             2, "more than the 2000 pages", names_file=False)
 
     # 6. Late and wrong answers that are about files.
     name = "off_count_overflow.off"
