@@ -49,14 +49,21 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 
 // Runs flowfold with `args` under `mb` MiB of address space; kills it after `seconds`, or after `signal_after`
 // seconds with `signal` when that is given (for the interruption tests).
+// With `file_kb` > 0, no file may grow past that many KiB (RLIMIT_FSIZE, SIGXFSZ ignored): writes then fail
+// with EFBIG, as on a full disk.
 Run run_limited(const std::vector<std::string>& args, long mb, double seconds, const fs::path& err_file,
-                int signal = 0, double signal_after = 0) {
+                int signal = 0, double signal_after = 0, long file_kb = 0) {
   Run r;
   const pid_t pid = fork();
   if (pid == 0) {
     if (mb > 0) {
       struct rlimit lim {static_cast<rlim_t>(mb) << 20, static_cast<rlim_t>(mb) << 20};
       setrlimit(RLIMIT_AS, &lim);
+    }
+    if (file_kb > 0) {
+      ::signal(SIGXFSZ, SIG_IGN);
+      struct rlimit lim {static_cast<rlim_t>(file_kb) << 10, static_cast<rlim_t>(file_kb) << 10};
+      setrlimit(RLIMIT_FSIZE, &lim);
     }
     const int out = open("/dev/null", O_WRONLY);
     const int err = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -298,5 +305,39 @@ TEST_CASE("a run killed by SIGINT or SIGTERM while it writes leaves no temporary
   // Timing on a loaded machine varies; most runs must still have been cut off, some while writing.
   CHECK(interrupted >= 4);
   CHECK(while_writing >= 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a write that fails part-way (a full disk) leaves the earlier page set whole and no temporary") {
+  const fs::path dir = scratch_dir("hostile-full-disk");
+  const std::string d = dir.string();
+  {
+    std::ofstream obj(dir / "tets.obj");
+    for (int i = 0; i < 200; ++i) {
+      const double x = (i % 20) * 3.0, y = (i / 20) * 3.0;
+      obj << "v " << x << " " << y << " 0\nv " << x + 1 << " " << y << " 0\nv " << x << " " << y + 1 << " 0\nv " << x
+          << " " << y << " 1\n";
+      const int b = 4 * i;
+      obj << "f " << b + 1 << " " << b + 3 << " " << b + 2 << "\nf " << b + 1 << " " << b + 2 << " " << b + 4 << "\nf "
+          << b + 2 << " " << b + 3 << " " << b + 4 << "\nf " << b + 3 << " " << b + 1 << " " << b + 4 << "\n";
+    }
+  }
+  const std::vector<std::string> args = {d + "/tets.obj", "--quiet", "--scale", "40", "-o", d + "/p.svg"};
+  const Run first = run_limited(args, 0, 300, dir / "stderr.txt");
+  REQUIRE_MESSAGE(first.code == 0, first.err);
+  std::vector<std::pair<std::string, std::string>> before;  // the first run's pages and their hashes
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".svg") before.emplace_back(e.path().filename().string(), file_hash(e.path()));
+  REQUIRE(before.size() > 5);
+  // The same run again, each file limited to a size the largest page passes: some page write fails.
+  uintmax_t largest = 0;
+  for (const auto& [name, hash] : before) largest = std::max(largest, fs::file_size(dir / name));
+  const Run failed = run_limited({d + "/tets.obj", "--quiet", "--scale", "41", "-o", d + "/p.svg"}, 0, 300,
+                                 dir / "stderr.txt", 0, 0, static_cast<long>(largest / 1024 / 2));
+  INFO("exit " << failed.code << ": " << failed.err);
+  CHECK(failed.code == 6);
+  CHECK(lines_of(failed.err) == 1);
+  CHECK(temporaries_in(dir).empty());
+  for (const auto& [name, hash] : before) CHECK(file_hash(dir / name) == hash);
   fs::remove_all(dir);
 }
