@@ -194,6 +194,8 @@ TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
     cairo_surface_t* plain = nullptr;  // decoded, untinted; owned here until handed to images_
     std::string error;
     bool decoded = false;
+    int over_budget = 0;  // materials whose tinted copy did not fit in kMaxTexturePixels
+    std::string what;     // the image, for the warning
   };
   struct Tint {
     size_t source;
@@ -222,7 +224,7 @@ TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
                                               : sources[src].first->texture_bytes.empty() &&
                                                     sources[src].first->texture_path == m.texture_path))
       ++src;
-    if (src == sources.size()) sources.push_back({&m, nullptr, {}, false});
+    if (src == sources.size()) sources.push_back({&m, nullptr, {}, false, 0, what});
     Source& source = sources[src];
     const bool first_use = !source.decoded;
     if (!source.decoded) {
@@ -252,8 +254,9 @@ TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
         for (const Tint& t : tints)
           if (t.source == src && t.factor == m.texture_factor) s = t.surface;
         if (!s && pixels_of(source.plain) > pixels_left) {
-          error = "its tinted copy would take the textures past " + std::to_string(kMaxTexturePixels >> 20) +
-                  " megapixels";
+          ++source.over_budget;  // one warning per image, after the loop
+          surfaces_.push_back(nullptr);
+          continue;
         } else if (!s) {
           s = tinted(source.plain, m.texture_factor);
           if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
@@ -275,6 +278,10 @@ TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
   // No cairo_surface_flush on kept surfaces from here on: it drops the JPEG mime data, and flushing while a
   // PDF holds a snapshot makes the PDF embed a fresh copy (texel() reads the pixels without it).
   for (const Source& source : sources) {
+    if (source.over_budget > 0)
+      warnings_.push_back(source.what + ": " + std::to_string(source.over_budget) + " material" +
+                          (source.over_budget == 1 ? "" : "s") + " showing it in other tints would take the textures "
+                          "past " + std::to_string(kMaxTexturePixels >> 20) + " megapixels; their base colour is used");
     if (!source.plain) continue;
     if (std::find(surfaces_.begin(), surfaces_.end(), source.plain) != surfaces_.end()) images_.push_back(source.plain);
     else cairo_surface_destroy(source.plain);

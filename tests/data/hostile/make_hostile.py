@@ -179,6 +179,16 @@ def main():
     name = "gltf_big_png_30_materials.gltf"
     write(out, name, json.dumps(g))
     case(name, ["{dir}/" + name, "--quiet", "-o", "{dir}/big_png.pdf"], 0, "", mb=2048, seconds=60)
+    # A 4096² PNG, with every one of 30 materials on a face of its own: decoded once, tinted until the
+    # 256 Mpixel texture ceiling, the rest painted in their base colour (one warning).
+    g["images"] = [{"uri": "data:image/png;base64," + base64.b64encode(png(4096, 4096)).decode()}]
+    g["meshes"] = [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "material": i}]}
+                   for i in range(30)]
+    g["nodes"] = [{"mesh": i, "translation": [2.0 * i, 0, 0]} for i in range(30)]
+    g["scenes"] = [{"nodes": list(range(30))}]
+    name = "gltf_big_png_30_materials_used.gltf"
+    write(out, name, json.dumps(g))
+    case(name, ["{dir}/" + name, "--quiet", "-o", "{dir}/big_png_used.png", "--dpi", "20"], 0, "", mb=2048, seconds=90)
     # An OBJ whose mtllib names itself many times.
     name = "obj_mtllib_self.obj"
     write(out, name, ("mtllib" + (" " + name) * 20000 + "\n") * 4 + CUBE_OBJ)
