@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <new>
 #include <set>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/file_extension.h"
@@ -151,7 +153,17 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options, LoadInfo& in
   io::Format format = io::detect_format(bytes, path);
   io::ReadContext context{path, std::filesystem::path(path).parent_path().string()};
   if (context.folder.empty()) context.folder = ".";
-  io::ReadResult read = io::read_format(bytes, format, context);
+  io::ReadResult read;
+  try {
+    read = io::read_format(bytes, format, context);
+  } catch (const std::bad_alloc&) {
+    // A count no reader check caught (each should): still the file's fault, said with its name, not a bug.
+    throw InputError(path, std::string("out of memory reading it as ") + io::format_name(format) +
+                               ": it claims more data than fits in memory");
+  } catch (const std::length_error&) {
+    throw InputError(path, std::string("reading it as ") + io::format_name(format) +
+                               " needs a buffer larger than any allowed: it claims absurd counts");
+  }
   Mesh mesh = std::move(read.mesh);
   mesh.source_path = path;
   info = LoadInfo{};

@@ -133,6 +133,14 @@ fs::path make_corpus(const std::string& name) {
   return dir;
 }
 
+// Under AddressSanitizer the binary reserves terabytes of shadow address space and runs several times
+// slower: no address-space limit (so no peak check, and no case that relies on the limit), longer time limits.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 const char* kCube = "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
                     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
 
@@ -152,13 +160,15 @@ TEST_CASE("hostile corpus: every case ends by its exit code, one line naming the
       if (args.back().find('/') != std::string::npos) paths.push_back(args.back());
     }
     const long mb = c["mb"].get<long>();
-    const Run r = run_limited(args, mb, c["seconds"].get<double>(), dir / "stderr.txt");
+    if (kSanitized && c.value("needs_limit", false)) continue;
+    const Run r = run_limited(args, kSanitized ? 0 : mb, c["seconds"].get<double>() * (kSanitized ? 6 : 1),
+                              dir / "stderr.txt");
     const std::string name = c["name"].get<std::string>();
     INFO(name << ": exit " << r.code << ", peak " << r.peak_kb / 1024 << " MiB, stderr: " << r.err);
     CHECK_FALSE(r.timed_out);
     CHECK(r.exited);
     CHECK(r.code == c["exit"].get<int>());
-    CHECK(r.peak_kb < mb * 1024);
+    if (!kSanitized) CHECK(r.peak_kb < mb * 1024);
     if (c["exit"].get<int>() != 0) {
       CHECK(lines_of(r.err) == 1);
       CHECK(r.err.rfind("flowfold: ", 0) == 0);
@@ -170,7 +180,7 @@ TEST_CASE("hostile corpus: every case ends by its exit code, one line naming the
     CHECK(r.err.size() < 400);  // never a value echoed whole
     ++cases;
   }
-  CHECK(cases >= 30);
+  CHECK(cases >= (kSanitized ? 29 : 30));
   CHECK(temporaries_in(dir).empty());
   fs::remove_all(dir);
 }

@@ -16,10 +16,11 @@ import zlib
 CASES = []
 
 
-def case(name, args, exit_code, mentions, mb=1024, seconds=30, names_file=True):
-    """names_file: the error line names one of the case's paths (False for option errors, which have none)."""
+def case(name, args, exit_code, mentions, mb=1024, seconds=30, names_file=True, needs_limit=False):
+    """names_file: the error line names one of the case's paths (False for option errors, which have none);
+    needs_limit: the outcome comes from the address-space limit itself (skipped under AddressSanitizer)."""
     CASES.append({"name": name, "args": args, "exit": exit_code, "mentions": mentions, "mb": mb,
-                  "seconds": seconds, "names_file": names_file})
+                  "seconds": seconds, "names_file": names_file, "needs_limit": needs_limit})
 
 
 def write(out, name, data):
@@ -156,7 +157,11 @@ def main():
     g = triangle_gltf(accessors=[sparse], nodes=[{"mesh": 1}] * 64)
     g["meshes"].append({"primitives": [{"attributes": {"POSITION": 2}}]})
     name = "gltf_sparse_instanced.gltf"
-    case(name, ["info", write(out, name, json.dumps(g))], 3, "", mb=1024)
+    case(name, ["info", write(out, name, json.dumps(g))], 3, "without a bufferView claims", mb=1024)
+    # The same under an address space too small for what the ceilings allow: the allocation that fails is
+    # still the file's, said with its name (exit 3), never "internal error" or a bare "out of memory".
+    case("gltf_sparse_instanced_160mb", ["info", "{dir}/" + name], 3, "out of memory reading it as glTF", mb=160,
+         needs_limit=True)
     # A glTF listing itself as an image thousands of times (each a material's texture), and as a buffer.
     name = "gltf_self_images.gltf"
     n = 4000
