@@ -94,43 +94,57 @@ TEST_CASE("edge ids in the PDF are never below --min-font (6 pt by default, 8 wh
   }
 }
 
-TEST_CASE("bunny decimated to 1 000 faces at 150 mm: ids at the floor and tabs on 95 % of glued edges but slits, read from the files") {
-  const std::string bunny = fetched_model("bunny/bunny.obj");
-  if (bunny.empty()) {
-    MESSAGE("FLOWFOLD_TEST_MODELS not set: skipped");
-    return;
+TEST_CASE("real models decimated to a buildable size: ids at the floor, tabs on 95 % of glued edges but slits, read from the files") {
+  struct Case {
+    const char* model;
+    int faces;
+    const char* size;
+  };
+  // Printed median edges 11 to 21 mm (above --min-edge's 8 mm): sizes a person can build.
+  const Case cases[] = {{"bunny/bunny.obj", 1000, "--height 150"},
+                        {"assimp-testmodels/root/usr/share/assimp/models/OFF/Wuson.off", 1000, "--height 220"},
+                        {"assimp-testmodels/root/usr/share/assimp/models/STL/Spider_binary.stl", 700, "--height 300"}};
+  for (const Case& c : cases) {
+    const std::string path = fetched_model(c.model);
+    if (path.empty()) {
+      MESSAGE("FLOWFOLD_TEST_MODELS not set or lacks " << c.model << ": skipped");
+      continue;
+    }
+    CAPTURE(c.model);
+    const auto dir = scratch_dir("labels_tabs");
+    const std::string small = (dir / "m.obj").string();
+    REQUIRE(run_flowfold("decimate '" + path + "' --faces " + std::to_string(c.faces) + " -o '" + small + "'").code == 0);
+    const std::string pdf = (dir / "b.pdf").string(), svg = (dir / "b.svg").string();
+    const std::string args = "'" + small + "' " + c.size + " --oversize split -o ";
+    const auto r = run_flowfold(args + "'" + pdf + "'");
+    REQUIRE_MESSAGE(r.code == 0, r.out);
+    const std::vector<double> sizes = edge_id_sizes(pdf);
+    CHECK(median(sizes) >= 6 - 1e-3);
+    CHECK(*std::min_element(sizes.begin(), sizes.end()) >= 6 * 0.98);
+    // Glued edges from the title block, tabs from the SVG pages.
+    const std::string text = run_command("pdftotext -l 1 '" + pdf + "' -").out;
+    std::smatch m;
+    REQUIRE(std::regex_search(text, m, std::regex("([0-9]+) glued edges")));
+    const int glued = std::stoi(m[1]);
+    CHECK(static_cast<int>(sizes.size()) == 2 * glued);  // each id on both sides of its edge
+    REQUIRE(run_flowfold(args + "'" + svg + "'").code == 0);
+    int tabs = 0;
+    for (int page = 1;; ++page) {
+      const auto file = dir / ("b-" + std::to_string(page) + ".svg");  // several pages: OUT-1.svg, OUT-2.svg, ...
+      if (!std::filesystem::exists(file)) break;
+      tabs += svg_tab_count(read_file(file));
+    }
+    // Slits (both sides of a cut on one piece, meeting at a corner of a nearly flat vertex: a wedge of its
+    // angle deficit, a degree or two on a smooth scan) leave no room for any tab and are counted apart; the
+    // run names them. Every other glued edge gets its tab, 95 % of them at least.
+    int slits = 0, left_out = 0;
+    if (std::regex_search(r.out, m, std::regex("([0-9]+) of [0-9]+ glue tab\\(s\\) left out"))) left_out = std::stoi(m[1]);
+    if (std::regex_search(r.out, m, std::regex("([0-9]+) of them close a narrow slit"))) slits = std::stoi(m[1]);
+    CAPTURE(glued);
+    CAPTURE(tabs);
+    CAPTURE(slits);
+    CHECK(tabs + left_out == glued);
+    CHECK(tabs >= 0.95 * (glued - slits));
+    CHECK(tabs >= 0.8 * glued);
   }
-  const auto dir = scratch_dir("labels_bunny");
-  const std::string small = (dir / "bunny1000.obj").string();
-  REQUIRE(run_flowfold("decimate '" + bunny + "' --faces 1000 -o '" + small + "'").code == 0);
-  const std::string pdf = (dir / "b.pdf").string(), svg = (dir / "b.svg").string();
-  const auto r = run_flowfold("'" + small + "' -o '" + pdf + "' --height 150 --oversize split");
-  REQUIRE_MESSAGE(r.code == 0, r.out);
-  const std::vector<double> sizes = edge_id_sizes(pdf);
-  CHECK(median(sizes) >= 6 - 1e-3);
-  // Glued edges from the title block, tabs from the SVG pages.
-  const std::string text = run_command("pdftotext -l 1 '" + pdf + "' -").out;
-  std::smatch m;
-  REQUIRE(std::regex_search(text, m, std::regex("([0-9]+) glued edges")));
-  const int glued = std::stoi(m[1]);
-  CHECK(static_cast<int>(sizes.size()) == 2 * glued);  // each id on both sides of its edge
-  REQUIRE(run_flowfold("'" + small + "' -o '" + svg + "' --height 150 --oversize split").code == 0);
-  int tabs = 0;
-  for (int page = 1;; ++page) {
-    const auto file = dir / ("b-" + std::to_string(page) + ".svg");  // several pages: OUT-1.svg, OUT-2.svg, ...
-    if (!std::filesystem::exists(file)) break;
-    tabs += svg_tab_count(read_file(file));
-  }
-  // Slits (both sides of a cut on one piece, meeting at a corner of a nearly flat vertex: a wedge of its
-  // angle deficit, a degree or two on a smooth scan) leave no room for any tab and are counted apart; the
-  // run names them. Every other glued edge gets its tab, 95 % of them at least.
-  int slits = 0, left_out = 0;
-  if (std::regex_search(r.out, m, std::regex("([0-9]+) of [0-9]+ glue tab\\(s\\) left out"))) left_out = std::stoi(m[1]);
-  if (std::regex_search(r.out, m, std::regex("([0-9]+) of them close a narrow slit"))) slits = std::stoi(m[1]);
-  CAPTURE(glued);
-  CAPTURE(tabs);
-  CAPTURE(slits);
-  CHECK(tabs + left_out == glued);
-  CHECK(tabs >= 0.95 * (glued - slits));
-  CHECK(tabs >= 0.75 * glued);
 }
