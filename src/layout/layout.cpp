@@ -67,7 +67,7 @@ void Layouter::setup_pages() {
   for (const char* text : {"cut", "mountain", "valley", "tab fold"})
     legend += 16 + estimate_text_width(text, 2.2);
   const int legend_rows = width >= 70 + legend ? 1 : width >= 70 + legend / 2 ? 2 : 4;
-  title_h_ = 13 + 6 * legend_rows + 1;
+  title_h_ = 13 + 6 * legend_rows + 1 + kNoteRow * note_lines();
   area_other_ = {m, m, page_w_ - m, page_h_ - m - kFooter};
   area_first_ = {m, m + title_h_ + kBandGap, page_w_ - m, page_h_ - m - kFooter};
 }
@@ -149,9 +149,9 @@ Page Layouter::new_page() const {
   return page;
 }
 
-void Layouter::title_block(Page& page, double scale_mm, int num_pieces) const {
+void Layouter::title_block(Page& page, double scale_mm, int num_pieces, double top) const {
   const Rect r = printable_;
-  const double x0 = r.x0, y0 = r.y0, x1 = r.x1, y1 = r.y0 + title_h_;
+  const double x0 = r.x0, y0 = top, x1 = r.x1, y1 = top + title_h_;
   page.marks.push_back({{Vec2(x0, y0), Vec2(x1, y0)}, MarkKind::Frame});
   page.marks.push_back({{Vec2(x1, y0), Vec2(x1, y1)}, MarkKind::Frame});
   page.marks.push_back({{Vec2(x1, y1), Vec2(x0, y1)}, MarkKind::Frame});
@@ -172,8 +172,15 @@ void Layouter::title_block(Page& page, double scale_mm, int num_pieces) const {
                            (num_pieces == 1 ? " piece, " : " pieces, ") + std::to_string(sheets_.cut_pairs) +
                            " glued edges";
   left_label(info, x0 + 2, y0 + 11, 2.2, LabelKind::Note, r.width() - 4);
+  // What the sheet is not: an approximation (how far off, at this size), a decimated model.
+  double y = y0 + 11;
+  if (opt_.approximation_deviation > 0)
+    left_label("not the exact model: an approximation of its shape, at most " +
+                   format_size(opt_.approximation_deviation * scale_mm) + " mm from it at this size",
+               x0 + 2, y += kNoteRow, 2.2, LabelKind::Note, r.width() - 4);
+  for (const std::string& note : opt_.notes) left_label(note, x0 + 2, y += kNoteRow, 2.2, LabelKind::Note, r.width() - 4);
   // Scale bar: 50 mm with end ticks, then the legend items, wrapped to the width.
-  double y = y0 + 16.5;
+  y += 5.5;
   double x = x0 + 3;
   page.marks.push_back({{Vec2(x, y), Vec2(x + 50, y)}, MarkKind::ScaleBar});
   page.marks.push_back({{Vec2(x, y - 1.5), Vec2(x, y + 1.5)}, MarkKind::ScaleBar});
@@ -192,6 +199,33 @@ void Layouter::title_block(Page& page, double scale_mm, int num_pieces) const {
     left_label(text, x + 10, y + 1.1, 2.2, LabelKind::Note, x1 - x - 11);
     x += item;
   }
+}
+
+// A first page that would hold only the title block (its pieces did not fit below it) is a wasted sheet: the
+// block moves to the bottom of the first later page with a free band tall enough, and page 1 goes. Returns
+// the title block's page and sets `top`; without such a band page 1 stays as it is.
+int Layouter::move_title_off_empty_first_page(double& top) {
+  auto& pages = sheets_.pages;
+  if (pages.size() < 2 || !pages[0].faces.empty()) return 0;
+  const double floor_y = printable_.y1 - kFooter;
+  for (size_t p = 1; p < pages.size(); ++p) {
+    if (pages[p].tiled) continue;
+    double lowest = printable_.y0;  // the lowest ink of the page
+    for (const auto& tri : pages[p].faces)
+      for (const Vec2& c : tri) lowest = std::max(lowest, c.y());
+    for (const Tab& t : pages[p].tabs)
+      for (const Vec2& c : t.polygon) lowest = std::max(lowest, c.y());
+    for (const Segment& s : pages[p].cuts) lowest = std::max({lowest, s.a.y(), s.b.y()});
+    for (const Label& l : pages[p].labels) lowest = std::max(lowest, l.center.y() + l.height);
+    if (floor_y - lowest < title_h_ + kBandGap) continue;
+    pages.erase(pages.begin());
+    page_tile_.erase(page_tile_.begin());
+    for (PlacedPiece& piece : sheets_.pieces)
+      for (int& page : piece.pages) --page;
+    top = floor_y - title_h_;
+    return static_cast<int>(p) - 1;
+  }
+  return 0;
 }
 
 void Layouter::prepare_net() {
@@ -337,7 +371,9 @@ Sheets Layouter::run() {
     sheets_.pieces[i].part = part_count[sheets_.pieces[i].net_piece]++;
   }
   place_pieces(locals);
-  title_block(sheets_.pages[0], scale, static_cast<int>(locals.size()));
+  double title_top = printable_.y0;
+  const int title_page = move_title_off_empty_first_page(title_top);
+  title_block(sheets_.pages[title_page], scale, static_cast<int>(locals.size()), title_top);
 
   // Page numbers, with joining instructions for tiles.
   const int total = static_cast<int>(sheets_.pages.size());

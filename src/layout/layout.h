@@ -3,6 +3,7 @@
 // glue tabs and edge ids, folds classified, packed onto as few pages as possible (skyline or shelf packing
 // with 90° turns), a title block on page 1. Everything in millimetres; see layout/sheets.h for the result.
 #include <string>
+#include <vector>
 
 #include "layout/paper.h"
 #include "layout/sheets.h"
@@ -65,6 +66,10 @@ struct LayoutOptions {
   double piece_gap = 3;       ///< mm between packed pieces
   Packing packing = Packing::Fewest;
   std::string title;          ///< model name for the title block
+  std::vector<std::string> notes;  ///< more lines in the title block, e.g. how the model was decimated
+  /// Model units; > 0: the unfolded shape is an approximation of the model, at most this far from it, which
+  /// the title block states in mm at the printed size.
+  double approximation_deviation = 0;
 };
 
 /// Lays out `net` (the unfolding of `mesh`). Deterministic.

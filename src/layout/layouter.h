@@ -22,6 +22,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinMargin = 6.35;   // the printable limit of common printers (1/4 inch)
 constexpr double kFooter = 6;         // band at the bottom of the printable area for page numbers
 constexpr double kBandGap = 3;        // between the title block and the pieces on page 1
+constexpr double kNoteRow = 3.5;      // one more line of text in the title block (notes)
 
 /// A label while the piece is still in the net's frame (y up): `dir` is the baseline direction.
 struct LabelDraft {
@@ -98,7 +99,9 @@ class Layouter {
   void place_edge_labels(double s, const TabPlan& tabs, const std::vector<PolygonGrid>& face_grids,
                          std::vector<PolygonGrid>& tab_grids, std::vector<Draft>& drafts);
   Local orient(const Draft& d) const;
-  void title_block(Page& page, double scale_mm, int num_pieces) const;
+  void title_block(Page& page, double scale_mm, int num_pieces, double top) const;
+  int move_title_off_empty_first_page(double& top);
+  int note_lines() const { return static_cast<int>(opt_.notes.size()) + (opt_.approximation_deviation > 0); }
   void place_pieces(const std::vector<Local>& locals);
   void pack(const std::vector<Local>& locals, Packing packing);
   void add_piece_to_page(Page& page, const Local& local, int piece, const Vec2& origin, bool rotated) const;
