@@ -4,7 +4,10 @@
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include <algorithm>
 #include <cmath>
+#include <array>
+#include <map>
 #include <string>
 
 #include "core/error.h"
@@ -18,6 +21,87 @@ struct Traits : OpenMesh::DefaultTraits {
   typedef OpenMesh::Vec3d Normal;
 };
 using OMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
+using CornerUv = std::array<float, 2>;
+/// A face's corners by vertex, with their UVs. Kept per face, not per half-edge: a collapse hands a removed
+/// face's half-edge to its neighbour (OpenMesh's collapse_loop), but faces keep their handles.
+struct FaceCorners {
+  std::array<int, 3> vertex{};
+  std::array<CornerUv, 3> uv{};
+  CornerUv at(int v) const {
+    for (int k = 0; k < 3; ++k)
+      if (vertex[k] == v) return uv[k];
+    return uv[0];
+  }
+};
+
+// Carries each face corner's UV through the collapses. A half-edge collapse v0 -> v1 keeps every other face;
+// those around v0 now have v1 for a corner, which takes v1's UV in its own sector of v0's fan (the side of
+// the seam it is on), read from the face of that sector the collapse removes: fl (left of v0 -> v1) or fr.
+// Seams are features, so a collapse along one keeps both sides apart.
+template <class MeshT>
+class ModCornerUvT : public OpenMesh::Decimater::ModBaseT<MeshT> {
+ public:
+  DECIMATING_MODULE(ModCornerUvT, MeshT, CornerUv);
+  explicit ModCornerUvT(MeshT& mesh) : Base(mesh, true) {}
+  void set_property(OpenMesh::FPropHandleT<FaceCorners> corners) { corners_ = corners; }
+
+  // A feature vertex slides along its line only while it is on exactly one line (two feature edges): lines
+  // that met or ended during the decimation stop it, as the initial locks do.
+  float collapse_priority(const CollapseInfo& ci) override {
+    const Mesh& m = Base::mesh();
+    if (!m.status(ci.v0).feature()) return Base::LEGAL_COLLAPSE;
+    int features = 0;
+    for (auto e : m.ve_range(ci.v0)) features += m.status(e).feature();
+    return features == 2 ? Base::LEGAL_COLLAPSE : Base::ILLEGAL_COLLAPSE;
+  }
+
+  void preprocess_collapse(const CollapseInfo& ci) override {
+    Mesh& m = Base::mesh();
+    const int v0 = ci.v0.idx(), v1 = ci.v1.idx();
+    const bool has_left = ci.fl.is_valid(), has_right = ci.fr.is_valid();
+    const CornerUv left = has_left ? m.property(corners_, ci.fl).at(v1) : CornerUv{};
+    const CornerUv right = has_right ? m.property(corners_, ci.fr).at(v1) : CornerUv{};
+    for (auto h : m.vih_range(ci.v0)) {
+      const auto f = m.face_handle(h);
+      if (!f.is_valid() || f == ci.fl || f == ci.fr) continue;
+      const bool on_left = has_left && (!has_right || sector_of(m, h, ci) == 0);
+      FaceCorners& c = m.property(corners_, f);
+      for (int k = 0; k < 3; ++k)
+        if (c.vertex[k] == v0) c.vertex[k] = v1, c.uv[k] = on_left ? left : right;
+    }
+    // The collapse merges the edges v0-vl and v1-vl (and v0-vr, v1-vr) into one, keeping either: a seam or
+    // sharp edge among them must stay one.
+    for (const auto& f0 : {ci.v0v1, ci.v1v0}) {
+      if (!m.face_handle(f0).is_valid()) continue;
+      const auto a = m.next_halfedge_handle(f0), b = m.next_halfedge_handle(a);  // the face's other two edges
+      const auto ea = m.edge_handle(a), eb = m.edge_handle(b);
+      if (m.status(ea).feature() || m.status(eb).feature()) m.status(ea).set_feature(true), m.status(eb).set_feature(true);
+    }
+  }
+
+ private:
+  // 0 when the face of `h` (a half-edge into v0) reaches fl around v0 without crossing a seam, 1 for fr.
+  static int sector_of(const Mesh& m, typename Mesh::HalfedgeHandle h, const CollapseInfo& ci) {
+    for (int dir = 0; dir < 2; ++dir) {
+      auto in = h;
+      for (size_t steps = 0; steps < 10000; ++steps) {
+        // The edge of in's face on the side we walk to, and the face across it (also at v0).
+        const auto edge_he = dir == 0 ? m.next_halfedge_handle(in) : in;
+        if (m.status(m.edge_handle(edge_he)).feature() || m.is_boundary(m.edge_handle(edge_he))) break;
+        const auto across = m.opposite_halfedge_handle(edge_he);
+        in = dir == 0 ? across : m.prev_halfedge_handle(across);
+        const auto f = m.face_handle(in);
+        if (f == ci.fl) return 0;
+        if (f == ci.fr) return 1;
+        if (in == h) break;
+      }
+    }
+    return 0;
+  }
+
+  OpenMesh::FPropHandleT<FaceCorners> corners_;
+};
+
 
 OMesh to_openmesh(const Mesh& mesh) {
   OMesh om;
@@ -31,7 +115,54 @@ OMesh to_openmesh(const Mesh& mesh) {
   return om;
 }
 
-Mesh from_openmesh(const OMesh& om, const Mesh& source) {
+// Sharp edges, UV seams and material borders become OpenMesh features: the decimater then moves a feature
+// vertex only along a feature edge. Vertices where the features do not run through as one line (an end, or
+// three or more edges) are locked, as are boundary corners sharper than `feature_angle`.
+void mark_features(OMesh& om, const Mesh& mesh, double feature_angle_deg) {
+  om.request_vertex_status();
+  om.request_edge_status();
+  const double cos_limit = std::cos(feature_angle_deg * M_PI / 180.0);
+  auto corner_of = [&](int f, int v) {
+    for (int k = 0; k < 3; ++k)
+      if (mesh.faces[f][k] == v) return k;
+    return 0;
+  };
+  std::vector<int> degree(om.n_vertices(), 0);
+  for (auto e : om.edges()) {
+    if (om.is_boundary(e)) continue;
+    const auto h0 = om.halfedge_handle(e, 0), h1 = om.halfedge_handle(e, 1);
+    const int f0 = om.face_handle(h0).idx(), f1 = om.face_handle(h1).idx();
+    bool feature = OpenMesh::dot(om.calc_face_normal(om.face_handle(h0)).normalized(),
+                                 om.calc_face_normal(om.face_handle(h1)).normalized()) < cos_limit;
+    if (mesh.face_material[f0] != mesh.face_material[f1]) feature = true;
+    if (mesh.has_uv()) {
+      for (const auto h : {h0, h1}) {
+        const int a = om.from_vertex_handle(h).idx(), b = om.to_vertex_handle(h).idx();
+        if ((mesh.corner_uv[f0][corner_of(f0, a)] - mesh.corner_uv[f1][corner_of(f1, a)]).norm() > 1e-6f ||
+            (mesh.corner_uv[f0][corner_of(f0, b)] - mesh.corner_uv[f1][corner_of(f1, b)]).norm() > 1e-6f)
+          feature = true;
+      }
+    }
+    if (!feature) continue;
+    om.status(e).set_feature(true);
+    for (const auto h : {h0, h1}) ++degree[om.to_vertex_handle(h).idx()];
+  }
+  for (auto v : om.vertices()) {
+    if (degree[v.idx()] > 0) om.status(v).set_feature(true);
+    if (degree[v.idx()] == 1 || degree[v.idx()] > 2) om.status(v).set_locked(true);
+    if (degree[v.idx()] > 0 && om.is_boundary(v)) om.status(v).set_locked(true);  // a seam meets the boundary
+    if (!om.is_boundary(v)) continue;
+    for (auto h : om.voh_range(v)) {
+      if (!om.is_boundary(h)) continue;  // the boundary half-edge leaving v, and the one entering it
+      const auto in = om.prev_halfedge_handle(h);
+      const auto a = om.point(om.from_vertex_handle(in)), b = om.point(v), c = om.point(om.to_vertex_handle(h));
+      const double turn = OpenMesh::dot((b - a).normalized(), (c - b).normalized());
+      if (turn < cos_limit) om.status(v).set_locked(true);
+    }
+  }
+}
+
+Mesh from_openmesh(const OMesh& om, const Mesh& source, const OpenMesh::FPropHandleT<FaceCorners>* uv) {
   Mesh out;
   out.source_path = source.source_path;
   std::vector<int> index(om.n_vertices(), -1);
@@ -40,10 +171,22 @@ Mesh from_openmesh(const OMesh& om, const Mesh& source) {
     const auto& p = om.point(v);
     out.positions.push_back(Vec3(p[0], p[1], p[2]));
   }
+  if (uv) out.materials = source.materials;
   for (auto f : om.faces()) {
     int c[3], k = 0;
-    for (auto v : om.fv_range(f)) c[k++] = index[v.idx()];
+    std::array<Eigen::Vector2f, 3> corner_uv;
+    for (auto v : om.fv_range(f)) {
+      if (uv) {
+        const CornerUv t = om.property(*uv, f).at(v.idx());
+        corner_uv[k] = Eigen::Vector2f(t[0], t[1]);
+      }
+      c[k++] = index[v.idx()];
+    }
     out.add_face(c[0], c[1], c[2]);
+    if (!uv) continue;
+    // Without garbage collection a face keeps its handle through the collapses: its index is the input face's.
+    out.face_material.back() = source.face_material[f.idx()];
+    if (source.has_uv()) out.corner_uv.push_back(corner_uv);
   }
   return out;
 }
@@ -60,6 +203,18 @@ Mesh decimate_mesh(const Mesh& mesh, const DecimateOptions& options) {
   OMesh om = to_openmesh(mesh);
   om.request_face_normals();  // the normal-flipping guard needs them (and says so on stdout otherwise)
   om.update_face_normals();
+  OpenMesh::FPropHandleT<FaceCorners> uv;
+  if (options.keep_features) {
+    mark_features(om, mesh, options.feature_angle);
+    om.add_property(uv);
+    for (auto f : om.faces()) {
+      FaceCorners& c = om.property(uv, f);
+      for (int k = 0; k < 3; ++k) {
+        c.vertex[k] = mesh.faces[f.idx()][k];
+        if (mesh.has_uv()) c.uv[k] = {mesh.corner_uv[f.idx()][k].x(), mesh.corner_uv[f.idx()][k].y()};
+      }
+    }
+  }
   // The decimater refuses collapses that would make the surface non-manifold or change its topology
   // (OpenMesh's is_collapse_ok link condition), so manifoldness and genus are kept.
   OpenMesh::Decimater::DecimaterT<OMesh> decimater(om);
@@ -67,16 +222,33 @@ Mesh decimate_mesh(const Mesh& mesh, const DecimateOptions& options) {
   OpenMesh::Decimater::ModNormalFlippingT<OMesh>::Handle no_flips;
   decimater.add(quadric);
   decimater.add(no_flips);
+  ModCornerUvT<OMesh>::Handle corner_uv;
+  if (options.keep_features) {
+    decimater.add(corner_uv);
+    decimater.module(corner_uv).set_property(uv);
+  }
   decimater.module(quadric).unset_max_err();
   if (!decimater.initialize()) throw SolverError("the OpenMesh decimater could not be initialised");
   decimater.decimate_to_faces(0, static_cast<size_t>(options.target_faces));
-  om.garbage_collection();
-  Mesh out = from_openmesh(om, mesh);
+  // Carrying attributes over needs the input's vertex indices: no garbage collection then (the ranges skip
+  // what was collapsed). Without, the compacted order the evaluation and the multilevel start were measured with.
+  if (!options.keep_features) om.garbage_collection();
+  Mesh out = from_openmesh(om, mesh, options.keep_features ? &uv : nullptr);
   const double miss = std::abs(out.num_faces() - options.target_faces) / double(options.target_faces);
-  if (miss > options.tolerance + 1.0 / options.target_faces)
+  if (!options.best_effort && miss > options.tolerance + 1.0 / options.target_faces)
     throw UsageError("cannot decimate " + mesh.source_path + " to " + std::to_string(options.target_faces) +
                      " faces while keeping its topology (stopped at " + std::to_string(out.num_faces()) + ")");
   return out;
+}
+
+double median_edge_length(const Mesh& mesh) {
+  std::vector<double> lengths;
+  lengths.reserve(3 * mesh.faces.size());
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) lengths.push_back((mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k)).norm());
+  if (lengths.empty()) return 0.0;
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
 }
 
 }  // namespace flowfold

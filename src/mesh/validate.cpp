@@ -527,6 +527,10 @@ void require_unfoldable(const MeshReport& report, const LoadInfo& info, const st
 
 Mesh load_valid_mesh(const std::string& path, const LoadOptions& options) {
   LoadInfo info;
+  return load_valid_mesh(path, options, info);
+}
+
+Mesh load_valid_mesh(const std::string& path, const LoadOptions& options, LoadInfo& info) {
   Mesh mesh = load_mesh(path, options, info);
   MeshReport report = validate_mesh(mesh, {});
   require_unfoldable(report, info, path);

@@ -98,5 +98,7 @@ void require_unfoldable(const MeshReport& report, const LoadInfo& info, const st
 /// load_mesh + validate_mesh (with repair) + require_unfoldable: the mesh every unfolding command starts from.
 /// \throw InputError, UsageError (see load_mesh), TopologyError (see require_unfoldable).
 Mesh load_valid_mesh(const std::string& path, const LoadOptions& options = {});
+/// The same, also giving what loading found (its warnings: a texture or material library not found, ...).
+Mesh load_valid_mesh(const std::string& path, const LoadOptions& options, LoadInfo& info);
 
 }  // namespace flowfold
