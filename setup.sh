@@ -1,11 +1,14 @@
 #!/bin/sh
 # Thin wrapper over CMake for a fresh Debian 12 machine (run as root, or with sudo available).
-#   sh setup.sh demo   install dependencies, build, unfold a bundled example into example-out/cube.pdf
+#   sh setup.sh demo   install dependencies, build, install flowfold into /usr/local/bin (PREFIX=... to change),
+#                      unfold a bundled example into example-out/cube.pdf with it
 #   sh setup.sh test   install dependencies, build (release and ASan+UBSan), run the whole test suite
 #   sh setup.sh build  build only (dependencies must be installed)
 set -eu
 cd "$(dirname "$0")"
 JOBS=${JOBS:-2}
+PREFIX=${PREFIX:-/usr/local}
+SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
 
 PACKAGES="build-essential cmake pkg-config libeigen3-dev libopenmesh-dev libcairo2-dev libpango1.0-dev
   libcli11-dev libtinygltf-dev nlohmann-json3-dev doctest-dev libdxflib-dev libjpeg62-turbo-dev fonts-dejavu-core"
@@ -15,7 +18,6 @@ install_packages() {
   missing=""
   for p in "$@"; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
   [ -z "$missing" ] && return 0
-  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
   $SUDO apt-get update
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends $missing
 }
@@ -30,9 +32,11 @@ case "${1:-}" in
   demo)
     install_packages $PACKAGES
     build build
+    # The README's commands are typed as `flowfold ...`: put it on the PATH.
+    $SUDO cmake --install build --prefix "$PREFIX"
     mkdir -p example-out
-    ./build/src/flowfold examples/cube.obj -o example-out/cube.pdf
-    echo "wrote example-out/cube.pdf"
+    "$PREFIX/bin/flowfold" examples/cube.obj -o example-out/cube.pdf
+    command -v flowfold >/dev/null || echo "note: $PREFIX/bin is not on your PATH; run $PREFIX/bin/flowfold" >&2
     ;;
   test)
     install_packages $PACKAGES $TEST_PACKAGES

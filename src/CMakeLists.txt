@@ -17,3 +17,6 @@ target_link_libraries(flowfold_lib INTERFACE
 file(GLOB FLOWFOLD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(flowfold ${FLOWFOLD_CLI_SOURCES})
 target_link_libraries(flowfold PRIVATE flowfold_lib CLI11::CLI11 flowfold_warnings)
+
+# `cmake --install build` (setup.sh demo does it) puts the command on the PATH: /usr/local/bin/flowfold.
+install(TARGETS flowfold RUNTIME DESTINATION bin)

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/command.h"
+#include "cli/output_path.h"
 #include "core/error.h"
 #include "core/output_paths.h"
 #include "mesh/decimate.h"
@@ -26,10 +27,16 @@ std::function<int()> setup_decimate(CLI::App& app, const GlobalOptions& global) 
   cmd->add_option("-o,--out", args->out, "Output OBJ file")->required();
   cmd->add_option("--weld-tolerance", args->weld_tolerance, "Weld corners closer than this (relative to the bbox diagonal)");
   return [args, &global] {
+    if (args->faces < 4) throw UsageError("--faces must be at least 4");
+    check_output_path(args->out);
     LoadOptions load;
     load.weld_tolerance = args->weld_tolerance;
     check_outputs({args->in}, {{"-o", args->out}});
     const Mesh mesh = load_valid_mesh(args->in, load);
+    // docs/cli.md promises a result within 1% of N, so a model already below N is refused, not copied.
+    if (mesh.num_faces() < args->faces)
+      throw UsageError(args->in + " has " + std::to_string(mesh.num_faces()) + " faces, already fewer than --faces " +
+                       std::to_string(args->faces) + ": nothing to decimate");
     const Mesh reduced = decimate_mesh(mesh, {args->faces});
     write_obj(args->out, reduced, "decimated by flowfold from " + args->in);
     if (!global.quiet)

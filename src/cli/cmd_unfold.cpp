@@ -12,9 +12,12 @@
 #include <memory>
 
 #include "cli/command.h"
+#include "cli/face_budget.h"
 #include "cli/layout_options.h"
+#include "cli/output_path.h"
 #include "cli/unfold_options.h"
 #include "core/error.h"
+#include "mesh/decimate.h"
 #include "mesh/obj_writer.h"
 #include "mesh/topology.h"
 #include "mesh/validate.h"
@@ -33,6 +36,7 @@ struct UnfoldArgs {
   double weld_tolerance = LoadOptions{}.weld_tolerance;
   UnfoldCliOptions unfold;
   LayoutCliOptions layout;
+  FaceBudgetOptions faces;
 };
 
 // A progress line on a terminal, only once the run has taken more than a second; cleared at the end.
@@ -102,53 +106,168 @@ std::string piece_tally(const std::vector<PieceOutcome>& pieces) {
   return out;
 }
 
-// The one line at the end of a run: pieces, how they were made, the worst distance, time.
-void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r) {
+// How far the unfolded shape may be from the model, in model units: the Hausdorff distances are relative to
+// the diagonal of the model (or of a piece, which is no larger), so this is an upper bound. 0 when exact.
+double approximation_deviation(const Mesh& mesh, const UnfoldOutcome& r) {
+  bool any = r.approximated;
+  double relative = r.approximated ? r.hausdorff : 0.0;
+  for (const PieceOutcome& p : r.pieces)
+    if (p.approximated) any = true, relative = std::max(relative, p.hausdorff);
+  if (!any) return 0.0;
+  // An approximation at distance 0 is still not the model's own net: say so with a tiny, non-zero figure.
+  return std::max(relative, 1e-9) * bounding_box(mesh.positions).diagonal();
+}
+
+std::string plural(long n, const std::string& word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+
+// "wrote cube.pdf (3 pages), net.json": every file the run wrote, the sheets with their pages.
+std::string written_part(const SheetsWritten& sheets, const std::vector<std::string>& others) {
+  std::string out;
+  auto add = [&](const std::string& s) { out += (out.empty() ? "wrote " : ", ") + s; };
+  if (sheets.files.size() == 1) {
+    add(sheets.files[0] + " (" + plural(sheets.pages, "page") + ")");
+  } else if (!sheets.files.empty()) {
+    // One file per page (SVG, PNG), then any companion file (the print-and-cut SVG).
+    const size_t per_page = std::min(sheets.files.size(), static_cast<size_t>(sheets.pages));
+    add(per_page > 1 ? sheets.files[0] + " ... " + sheets.files[per_page - 1] + " (" + plural(sheets.pages, "page") +
+                           ", one file each)"
+                     : sheets.files[0] + " (" + plural(sheets.pages, "page") + ")");
+    for (size_t i = per_page; i < sheets.files.size(); ++i) add(sheets.files[i]);
+  }
+  for (const std::string& f : others) add(f);
+  return out;
+}
+
+// The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
+// they were made, the worst distance, time, the files written.
+void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r, const FaceBudgetReport& budget,
+                   const SheetsWritten& sheets, const std::string& written) {
+  std::vector<std::string> parts;
   const size_t pieces = r.net.pieces.size();
-  std::fprintf(stderr, "flowfold: %s: %d faces, %zu piece%s, %d overlap%s left, route %s", path.c_str(),
-               mesh.num_faces(), pieces, pieces == 1 ? "" : "s", r.net.overlaps, r.net.overlaps == 1 ? "" : "s",
-               r.net.method.c_str());
-  if (r.approximated)
-    std::fprintf(stderr, " (approximation: step %d of %d, Hausdorff %.4g of the diagonal)", r.step, r.steps,
-                 r.hausdorff);
+  std::string head = std::to_string(mesh.num_faces()) + " faces, " + plural(static_cast<long>(pieces), "piece") + ", " +
+                     plural(r.net.overlaps, "overlap") + " left, route " + r.net.method;
+  if (r.approximated) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " (approximation: step %d of %d, Hausdorff %.4g of the diagonal)", r.step, r.steps,
+                  r.hausdorff);
+    head += buf;
+  }
+  parts.push_back(head);
   const bool all_tabu = std::all_of(r.pieces.begin(), r.pieces.end(),
                                     [](const PieceOutcome& p) { return p.route == "tabu" && p.overlap_free; });
   if (r.pieces.size() > 1 || !all_tabu) {
-    std::fprintf(stderr, "; Tabu's %zu piece%s: %s", r.pieces.size(), r.pieces.size() == 1 ? "" : "s",
-                 piece_tally(r.pieces).c_str());
+    parts.push_back("Tabu's " + plural(static_cast<long>(r.pieces.size()), "piece") + ": " + piece_tally(r.pieces));
     double worst = -1.0;
     for (const PieceOutcome& p : r.pieces)
       if (p.approximated) worst = std::max(worst, p.hausdorff);
-    if (worst >= 0.0 && r.pieces.size() > 1)
-      std::fprintf(stderr, "; worst piece Hausdorff %.4g of its diagonal", worst);
+    if (worst >= 0.0 && r.pieces.size() > 1) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "worst piece Hausdorff %.4g of its diagonal", worst);
+      parts.push_back(buf);
+    }
   }
-  std::fprintf(stderr, "; %ld iterations, %.2f s\n", r.iterations, r.seconds);
+  char time[64];
+  std::snprintf(time, sizeof time, "%ld iterations, %.2f s", r.iterations, r.seconds);
+  parts.push_back(time);
+  if (budget.decimated) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " in %.2f s", budget.seconds);
+    parts.push_back("decimated from " + grouped(budget.from) + " to " + grouped(budget.to) + " faces" + buf +
+                    (budget.suggestion.empty() ? "" : " (" + budget.suggestion + ", --faces all keeps every face)"));
+  }
+  if (sheets.scale > 0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "median printed edge %.1f mm", median_edge_length(mesh) * sheets.scale);
+    parts.push_back(buf);
+  }
+  if (!written.empty()) parts.push_back(written);
+  std::string line = "flowfold: " + path + ": ";
+  for (size_t i = 0; i < parts.size(); ++i) line += (i ? "; " : "") + parts[i];
+  std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+// A decimated model whose median printed edge is this many times --min-edge lost detail it could keep.
+constexpr double kOvershoot = 1.3;
+
+// One pass of the job: the face budget, the unfold, the layout (not yet written).
+struct Run {
+  Mesh mesh;
+  UnfoldOutcome result;
+  FaceBudgetReport budget;
+  Sheets sheets;
+};
+
+Run run_once(const Mesh& loaded, const UnfoldArgs& args, const UnfoldPolicyOptions& options, const SheetPlan& plan,
+             bool budget_applies, double known_scale) {
+  Run run;
+  run.mesh = budget_applies ? apply_face_budget(loaded, args.faces, plan.layout, run.budget, known_scale) : loaded;
+  const Topology topo = build_topology(run.mesh.num_vertices(), run.mesh.faces);
+  run.result = unfold_mesh(run.mesh, topo, options);
+  if (args.out.empty() || run.result.net.parent.empty()) return run;
+  std::vector<std::string> notes;
+  if (run.budget.decimated)
+    notes.push_back("decimated from " + grouped(run.budget.from) + " to " + grouped(run.budget.to) +
+                    " faces to be cut by hand" +
+                    (run.budget.suggestion.empty() ? "" : "; more detail: " + run.budget.suggestion) +
+                    ", --faces all keeps every face");
+  run.sheets = lay_out_sheets(run.mesh, run.result.net, plan, args.layout, notes,
+                              approximation_deviation(run.mesh, run.result));
+  return run;
 }
 
 std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<UnfoldArgs>();
   CLI::App* cmd = app.add_subcommand("unfold", "Unfold a model into a one-piece, overlap-free net and cutting sheets");
   cmd->add_option("MODEL", args->path, "Model file (glTF/GLB, OBJ, STL, PLY, OFF)")->required();
-  cmd->add_option("-o,--out", args->out, "Cutting sheets: .pdf (all pages), .svg (one file per page), .png");
+  cmd->add_option("-o,--out", args->out,
+                  "Cutting sheets, by extension: .pdf (every page in one file), .svg (one file per page), .png (one "
+                  "file per page, at --dpi); for cutters .dxf, .plt (HPGL), and .svg with a cutter --profile");
   cmd->add_option("--net-json", args->net_json, "Write the net as flowfold-net JSON to this file");
   cmd->add_option("--approx-mesh", args->approx_mesh, "Write the shape that was unfolded (the approximation) as OBJ");
   cmd->add_option("--weld-tolerance", args->weld_tolerance,
                   "Weld corners closer than this, relative to the bounding-box diagonal")
       ->capture_default_str();
   add_unfold_options(cmd, args->unfold);
+  add_face_budget_options(cmd, args->faces);
   add_layout_options(cmd, args->layout);
   return [args, &global]() -> int {
+    // Every option is checked before the model is read, so a bad one costs milliseconds, not an unfold.
     UnfoldPolicyOptions options = to_policy_options(args->unfold);
+    check_outputs({args->path}, {{"-o", args->out}, {"--net-json", args->net_json}, {"--approx-mesh", args->approx_mesh}});
+    const SheetPlan plan = plan_sheets(args->layout, args->out);
+    check_face_budget(args->faces);
+    if (!args->net_json.empty()) check_output_path(args->net_json);
+    if (!args->approx_mesh.empty()) check_output_path(args->approx_mesh);
     LoadOptions load;
     load.weld_tolerance = args->weld_tolerance;
-    check_outputs({args->path}, {{"-o", args->out}, {"--net-json", args->net_json}, {"--approx-mesh", args->approx_mesh}});
-    const Mesh mesh = load_valid_mesh(args->path, load);
-    const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-
+    LoadInfo info;
+    Mesh loaded = load_valid_mesh(args->path, load, info);
+    // What the reader skipped or could not find (a texture, a material library) matters on paper too.
+    if (!global.quiet)
+      for (const std::string& w : info.warnings)
+        std::fprintf(stderr, "flowfold: %s: warning: %s\n", args->path.c_str(), w.c_str());
+    // Sheets are cut by hand: a dense model is decimated to what can be cut at the sheets' size. The net
+    // JSON alone is for programs, which get every face unless --faces says otherwise.
+    const bool budget_applies = !args->out.empty() || args->faces.faces_given;
+    args->layout.quiet = args->layout.quiet || global.quiet;
     ProgressLine progress(!global.quiet && isatty(STDERR_FILENO));
     options.progress = progress.callback();
-    const UnfoldOutcome result = unfold_mesh(mesh, topo, options);
+    Run run = run_once(loaded, *args, options, plan, budget_applies, 0.0);
+    // Fitted to the page, the scale is an estimate until the layout (a model of many parts is fitted piece by
+    // piece, not as one net): when the median printed edge came out short of --min-edge, or far past it after
+    // decimating, decimate again for the scale the layout found (twice at most).
+    for (int pass = 0; pass < 2 && budget_applies && args->faces.faces == "auto" &&
+                       plan.layout.size_mode == SizeMode::Fit && run.sheets.scale > 0;
+         ++pass) {
+      const double printed = median_edge_length(run.mesh) * run.sheets.scale;
+      if (printed >= args->faces.min_edge && !(run.budget.decimated && printed > kOvershoot * args->faces.min_edge))
+        break;
+      run = run_once(loaded, *args, options, plan, budget_applies, run.sheets.scale);
+    }
     progress.clear();
+    const Mesh& mesh = run.mesh;
+    const UnfoldOutcome& result = run.result;
+    const FaceBudgetReport& budget = run.budget;
 
     // What each route tried on each piece: with --verbose, or when there is no net (the notes say why).
     const bool no_net = result.net.parent.empty();
@@ -159,17 +278,21 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
                    args->unfold.method.c_str());
       return kExitIncomplete;
     }
-    if (!args->net_json.empty()) write_net_json(args->net_json, mesh, result.net);
-    if (!args->approx_mesh.empty())
+    std::vector<std::string> others;
+    if (!args->net_json.empty()) {
+      write_net_json(args->net_json, mesh, result.net);
+      others.push_back(args->net_json);
+    }
+    if (!args->approx_mesh.empty()) {
+      others.push_back(args->approx_mesh);
       write_obj(args->approx_mesh, mesh, result.net.positions,
                 result.approximated ? "flowfold approximation of " + args->path + " (" + result.flow + " step " +
                                           std::to_string(result.step) + " of " + std::to_string(result.steps) + ")"
                                     : "flowfold: " + args->path + " unfolded exactly");
-    if (!args->out.empty()) {
-      args->layout.quiet = args->layout.quiet || global.quiet;
-      write_sheets(mesh, result.net, args->layout, args->out);
     }
-    if (!global.quiet) print_summary(args->path, mesh, result);
+    SheetsWritten sheets;
+    if (!args->out.empty()) sheets = write_laid_out_sheets(run.sheets, mesh, plan, args->layout);
+    if (!global.quiet) print_summary(args->path, mesh, result, budget, sheets, written_part(sheets, others));
     return result.net.overlaps == 0 ? kExitOk : kExitIncomplete;
   };
 }

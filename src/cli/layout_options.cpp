@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/lengths.h"
+#include "cli/output_path.h"
+#include "cli/suggest.h"
 #include "core/error.h"
 #include "core/file_extension.h"
 #include "layout/layout.h"
@@ -19,22 +22,32 @@ void add_layout_options(CLI::App* cmd, LayoutCliOptions& o) {
   const std::string g = "Layout and output";
   cmd->add_option("--paper", o.paper, "Paper: a4, letter, a3, legal or WxH in mm (default: the profile's, a4)")->group(g);
   cmd->add_flag("--landscape", o.landscape, "Turn the paper to landscape")->group(g);
-  cmd->add_option("--margin", o.margin, "Margin on every side in mm, at least 6.35 (default: the profile's, 10)")->group(g);
-  auto* h = cmd->add_option("--height", o.height, "Real height of the model (Y extent) in mm")->group(g);
-  auto* w = cmd->add_option("--width", o.width, "Real width of the model (X extent) in mm")->group(g);
-  auto* l = cmd->add_option("--longest", o.longest, "Real longest extent of the model in mm")->group(g);
+  cmd->add_option("--margin", o.margin, "Margin on every side, at least 6.35 mm (default: the profile's, 10 mm)")
+      ->group(g)
+      ->transform(length_mm());
+  auto* h = cmd->add_option("--height", o.height, "Real height of the model (Y extent): 150, 150mm, 15cm, 6in")
+                ->group(g)
+                ->transform(length_mm());
+  auto* w = cmd->add_option("--width", o.width, "Real width of the model (X extent), a length like --height")
+                ->group(g)
+                ->transform(length_mm());
+  auto* l = cmd->add_option("--longest", o.longest, "Real longest extent of the model, a length like --height")
+                ->group(g)
+                ->transform(length_mm());
   auto* s = cmd->add_option("--scale", o.scale, "mm on paper per model unit")->group(g);
   h->excludes(w)->excludes(l)->excludes(s);
   w->excludes(l)->excludes(s);
   l->excludes(s);
-  cmd->add_option("--oversize", o.oversize, "A piece larger than a page: tile, split or shrink")
+  cmd->add_option("--oversize", o.oversize,
+                  "A piece larger than a page at an explicit size: split (default), tile or shrink")
       ->group(g)
-      ->check(CLI::IsMember({"tile", "split", "shrink"}))
-      ->capture_default_str();
+      ->check(CLI::IsMember({"tile", "split", "shrink"}));
   cmd->add_option("--tabs", o.tabs, "Glue tabs: none, one, both or alternate (default: the profile's, one)")
       ->group(g)
       ->check(CLI::IsMember({"none", "one", "both", "alternate"}));
-  cmd->add_option("--tab-width", o.tab_width, "Glue tab height in mm (default: the profile's, 5)")->group(g);
+  cmd->add_option("--tab-width", o.tab_width, "Glue tab height (default: the profile's, 5 mm)")
+      ->group(g)
+      ->transform(length_mm());
   cmd->add_option("--tab-angle", o.tab_angle, "Glue tab side angle in degrees (default: the profile's, 45)")->group(g);
   cmd->add_option("--flat-angle", o.flat_angle, "Folds flatter than this (degrees) are not drawn")
       ->group(g)
@@ -49,12 +62,15 @@ void add_layout_options(CLI::App* cmd, LayoutCliOptions& o) {
       ->group(g)
       ->check(CLI::IsMember({"grey", "texture"}))
       ->capture_default_str();
-  cmd->add_option("--dpi", o.dpi, "PNG resolution")->group(g)->capture_default_str();
-  cmd->add_flag("--png-pages", o.png_all_pages, "PNG: write every page (OUT-1.png, ...), not only page 1")->group(g);
+  cmd->add_option("--dpi", o.dpi, "PNG resolution, 10 to 1200")->group(g)->capture_default_str();
+  // PNG writes every page now; the flag that asked for it is still accepted so scripts keep working.
+  cmd->add_flag("--png-pages", o.png_pages, "PNG: every page (OUT-1.png, ...); the default, kept for old scripts")
+      ->group(g);
   cmd->add_option("--title", o.title, "Model name in the title block (default: the input file name)")->group(g);
 }
 
 namespace {
+
 TabMode tab_mode(const std::string& s) {
   if (s == "none") return TabMode::None;
   if (s == "one") return TabMode::One;
@@ -62,21 +78,31 @@ TabMode tab_mode(const std::string& s) {
   if (s == "alternate") return TabMode::Alternate;
   throw UsageError("--tabs must be none, one, both or alternate, got '" + s + "'");
 }
-}  // namespace
 
-void write_sheets(const Mesh& mesh, const Net& net, const LayoutCliOptions& o, const std::string& out_path) {
-  const Profile profile = load_profile(o.profile);
-  const std::string ext = lower_extension(out_path);
-  const bool cutter_file = ext == ".dxf" || ext == ".plt" || (ext == ".svg" && profile.cutter.plain_svg);
-  if (!cutter_file) output_format(out_path);  // an unknown extension fails before any work
+Profile load_profile_or_suggest(const std::string& name) {
+  try {
+    return load_profile(name);
+  } catch (const UsageError& e) {
+    const bool is_file = name.find('/') != std::string::npos || lower_extension(name) == ".ini";
+    if (is_file) throw;
+    throw UsageError(e.message() + did_you_mean(name, builtin_profile_names()));
+  }
+}
+
+LayoutOptions layout_options(const LayoutCliOptions& o, const Profile& profile) {
   LayoutOptions lo;
-  lo.paper = parse_paper(!o.paper.empty() ? o.paper : !profile.paper.empty() ? profile.paper : "a4");
+  const std::string paper = !o.paper.empty() ? o.paper : !profile.paper.empty() ? profile.paper : "a4";
+  try {
+    lo.paper = parse_paper(paper);
+  } catch (const UsageError& e) {
+    throw UsageError(e.message() + did_you_mean(paper, {"a4", "a3", "letter", "legal"}));
+  }
   lo.landscape = o.landscape;
   lo.margin = o.margin != 0 ? o.margin : profile.margin != 0 ? profile.margin : 10;
   int sizes = 0;
   auto size = [&](double v, SizeMode mode, const char* name) {
     if (v == 0) return;
-    if (!(v > 0)) throw UsageError(std::string(name) + " must be positive");
+    if (!(v > 0) || !std::isfinite(v)) throw UsageError(std::string(name) + " must be positive");
     ++sizes;
     lo.size_mode = mode;
     lo.size = v;
@@ -86,51 +112,131 @@ void write_sheets(const Mesh& mesh, const Net& net, const LayoutCliOptions& o, c
   size(o.longest, SizeMode::Longest, "--longest");
   size(o.scale, SizeMode::Scale, "--scale");
   if (sizes > 1) throw UsageError("give at most one of --height, --width, --longest, --scale");
-  lo.oversize = o.oversize == "split" ? Oversize::Split : o.oversize == "shrink" ? Oversize::Shrink : Oversize::Tile;
+  // With an explicit size a piece larger than a page is cut into parts that fit (a person glues one more
+  // edge) rather than tiled over pages they must tape together.
+  const std::string oversize = o.oversize.empty() ? "split" : o.oversize;
+  lo.oversize = oversize == "tile" ? Oversize::Tile : oversize == "shrink" ? Oversize::Shrink : Oversize::Split;
   lo.tabs = tab_mode(o.tabs.empty() ? profile.tabs : o.tabs);
   lo.tab_width = o.tab_width != 0 ? o.tab_width : profile.tab_width;
   lo.tab_angle = o.tab_angle != 0 ? o.tab_angle : profile.tab_angle;
   lo.flat_angle = o.flat_angle;
   lo.min_font = o.min_font;
-  lo.title = !o.title.empty() ? o.title
-             : !mesh.source_path.empty() ? std::filesystem::path(mesh.source_path).stem().string()
-                                         : std::string();
+  return lo;
+}
+
+// A right triangle with an extent along every axis and its isometric net: laying it out runs every check
+// the layout makes on the options (margin against the paper, tab sizes, sizes) in a millisecond.
+// Fitted to the page: the size options are checked above, and a huge --scale must not tile the probe.
+void lay_out_probe(LayoutOptions lo, const Profile& profile) {
+  lo.size_mode = SizeMode::Fit;
+  Mesh mesh;
+  mesh.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 1)};
+  mesh.add_face(0, 1, 2);
+  Net net;
+  net.parent = {-1};
+  net.corners = {{Vec2(0, 0), Vec2(1, 0), Vec2(0, std::sqrt(2.0))}};
+  net.pieces = {NetPiece{0, {0}}};
   const Sheets sheets = layout_sheets(mesh, net, lo);
-  std::vector<std::string> warnings = sheets.warnings;
   if (profile.cutter.marks == "silhouette")
     for (const Page& page : sheets.pages)
       if (!keeps_clear(page, silhouette_type1_marks(page.width, page.height)))
         throw UsageError("the sheets reach into the registration marks' keep-out zones: use --margin " +
                          std::to_string(static_cast<int>(std::ceil(silhouette_margin()))) + " or more");
+}
+
+SheetFormat sheet_format(const std::string& out_path, const Profile& profile) {
+  const std::string ext = lower_extension(out_path);
+  if (ext == ".dxf") return SheetFormat::Dxf;
+  if (ext == ".plt") return SheetFormat::Hpgl;
+  if (ext == ".svg" && profile.cutter.plain_svg) return SheetFormat::CutterSvg;
+  try {
+    output_format(out_path);
+  } catch (const UsageError&) {
+    throw UsageError(out_path + ": unknown output extension '" + ext + "' (use .pdf, .svg, .png, .dxf or .plt)" +
+                     did_you_mean(ext, {".pdf", ".svg", ".png", ".dxf", ".plt"}));
+  }
+  return SheetFormat::Print;
+}
+
+}  // namespace
+
+SheetPlan plan_sheets(const LayoutCliOptions& o, const std::string& out_path) {
+  SheetPlan plan;
+  plan.profile = load_profile_or_suggest(o.profile);
+  plan.layout = layout_options(o, plan.profile);
+  plan.out_path = out_path;
+  if (!(o.dpi >= 10 && o.dpi <= 1200)) throw UsageError("--dpi must be in [10, 1200]");
+  if (!(o.flat_angle >= 0 && o.flat_angle <= 180)) throw UsageError("--flat-angle must be in [0, 180] degrees");
+  lay_out_probe(plan.layout, plan.profile);
+  if (!out_path.empty()) {
+    check_output_path(out_path);
+    plan.format = sheet_format(out_path, plan.profile);
+  }
+  return plan;
+}
+
+Sheets lay_out_sheets(const Mesh& mesh, const Net& net, const SheetPlan& plan, const LayoutCliOptions& o,
+                      const std::vector<std::string>& notes, double approximation_deviation) {
+  LayoutOptions lo = plan.layout;
+  lo.title = !o.title.empty() ? o.title
+             : !mesh.source_path.empty() ? std::filesystem::path(mesh.source_path).stem().string()
+                                         : std::string();
+  lo.notes = notes;
+  lo.approximation_deviation = approximation_deviation;
+  Sheets sheets = layout_sheets(mesh, net, lo);
+  if (plan.profile.cutter.marks == "silhouette")
+    for (const Page& page : sheets.pages)
+      if (!keeps_clear(page, silhouette_type1_marks(page.width, page.height)))
+        throw UsageError("the sheets reach into the registration marks' keep-out zones: use --margin " +
+                         std::to_string(static_cast<int>(std::ceil(silhouette_margin()))) + " or more");
+  return sheets;
+}
+
+SheetsWritten write_laid_out_sheets(const Sheets& sheets, const Mesh& mesh, const SheetPlan& plan,
+                                    const LayoutCliOptions& o) {
+  const Profile& profile = plan.profile;
+  const std::string& out_path = plan.out_path;
+  std::vector<std::string> warnings = sheets.warnings;
+  SheetsWritten written;
+  written.pages = static_cast<int>(sheets.pages.size());
+  written.pieces = static_cast<int>(sheets.pieces.size());
+  written.scale = sheets.scale;
   CutterOptions co;
   co.perforation = profile.cutter.perforation;
   co.engrave_labels = profile.cutter.engrave;
-  if (ext == ".dxf") {
-    write_dxf(sheets, out_path, DxfOptions{co, profile.font});
-  } else if (ext == ".plt") {
-    write_hpgl(sheets, out_path, co);
-  } else if (cutter_file) {
-    write_cutter_svg(sheets, out_path, co);
+  if (plan.format == SheetFormat::Dxf) {
+    written.files = write_dxf(sheets, out_path, DxfOptions{co, profile.font}).files;
+  } else if (plan.format == SheetFormat::Hpgl) {
+    written.files = write_hpgl(sheets, out_path, co).files;
+  } else if (plan.format == SheetFormat::CutterSvg) {
+    written.files = write_cutter_svg(sheets, out_path, co).files;
   } else {
     RenderOptions ro;
     ro.dpi = o.dpi;
-    ro.png_all_pages = o.png_all_pages;
+    ro.png_all_pages = true;
     ro.mesh = &mesh;
     ro.tab_texture = o.tab_fill == "texture";
     const RenderResult r = render_sheets(sheets, profile, out_path, ro);
+    written.files = r.files;
     warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
     if (profile.cutter.cut_file) {
       // Print-and-cut: the cut lines of the same pages, in the same page coordinates.
       const std::filesystem::path p(out_path);
-      write_cutter_svg(sheets, (p.parent_path() / (p.stem().string() + "-cut.svg")).string(), co);
+      const std::string cut = (p.parent_path() / (p.stem().string() + "-cut.svg")).string();
+      for (const std::string& f : write_cutter_svg(sheets, cut, co).files) written.files.push_back(f);
     }
   }
   if (!o.quiet)
     for (const std::string& w : warnings) std::cerr << "flowfold: warning: " << w << "\n";
+  return written;
+}
+
+SheetsWritten write_sheets(const Mesh& mesh, const Net& net, const SheetPlan& plan, const LayoutCliOptions& o,
+                           const std::vector<std::string>& notes, double approximation_deviation) {
+  return write_laid_out_sheets(lay_out_sheets(mesh, net, plan, o, notes, approximation_deviation), mesh, plan, o);
 }
 
 }  // namespace flowfold::cli
-
 #if defined(__SANITIZE_ADDRESS__)
 // The sanitizer build runs with detect_leaks=1: fontconfig, under Pango, keeps font patterns it never frees
 // (not ours to free). LeakSanitizer's documented hook for a program's own suppressions.

@@ -48,7 +48,7 @@ Summary parse_summary(const std::string& line, const std::string& model) {
   static const std::regex re(
       R"(flowfold: (.*): (\d+) faces, (\d+) pieces?, (\d+) overlaps? left, route (\S+))"
       R"(( \(approximation: step \d+ of \d+, Hausdorff ([0-9.e+-]+) of the diagonal\))?)"
-      R"(; Tabu's (\d+) pieces?: ([^;]*)(; worst piece Hausdorff [0-9.e+-]+ of its diagonal)?; \d+ iterations, [0-9.]+ s)");
+      R"(; Tabu's (\d+) pieces?: ([^;]*)(; worst piece Hausdorff [0-9.e+-]+ of its diagonal)?; \d+ iterations, [0-9.]+ s(; .*)?)");
   std::smatch m;
   Summary s;
   REQUIRE_MESSAGE(std::regex_match(line, m, re), line);
@@ -61,7 +61,7 @@ Summary parse_summary(const std::string& line, const std::string& model) {
   s.tabu_pieces = std::stoi(m[8]);
   s.tally = m[9];
   s.worst_piece = m[10].matched;
-  s.without_seconds = line.substr(0, line.rfind(", "));
+  s.without_seconds = line.substr(0, line.find(" iterations, "));
   return s;
 }
 

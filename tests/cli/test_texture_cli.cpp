@@ -56,7 +56,7 @@ TEST_CASE("texture CLI: assimp's JPEG-textured spider prints to a PDF that embed
   const CommandResult r = run_flowfold(quoted(model) + " -o " + quoted(dir / "spider.pdf"));
   CAPTURE(r.out);
   REQUIRE(r.code == 0);
-  CHECK(r.out.find("texture") == std::string::npos);  // no texture warning
+  CHECK(r.out.find("warning: texture") == std::string::npos);  // no texture warning
   const int qpdf = run_command("qpdf --check " + quoted(dir / "spider.pdf"), Stderr::kDiscard).code;
   if (qpdf != 127) CHECK(qpdf == 0);  // 127: qpdf not installed
   // Many pages and faces, yet each image at most once, embedded as the JPEG itself.

@@ -1,0 +1,157 @@
+#include "cli/face_budget.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "cli/lengths.h"
+#include "core/error.h"
+#include "layout/paper.h"
+#include "mesh/decimate.h"
+#include "mesh/validate.h"
+
+namespace flowfold::cli {
+
+namespace {
+
+// The share of the page area below the title block that a page-fitted net covers (its pieces' surface over
+// the printable area): measured on decimated real models, docs/cli.md ("the chosen size").
+constexpr double kFitCoverage = 0.30;
+// Decimation aims this much past --min-edge, so the median reached is at least --min-edge.
+constexpr double kAim = 1.08;
+// The title block and footer take about this much of the printable height (mm).
+constexpr double kTitleAndFooter = 45;
+
+double surface_area(const Mesh& mesh) {
+  double a = 0;
+  for (const Triangle& t : mesh.faces) a += face_area(mesh.positions, t);
+  return a;
+}
+
+int parse_count(const std::string& text) {
+  try {
+    size_t used = 0;
+    const long n = std::stol(text, &used);
+    if (used == text.size() && n >= 4 && n <= 100000000) return static_cast<int>(n);
+  } catch (const std::exception&) {
+  }
+  throw UsageError("--faces takes a face count of at least 4, auto or all, got '" + text + "'");
+}
+
+Mesh decimated(const Mesh& mesh, int target) {
+  DecimateOptions d;
+  d.target_faces = target;
+  d.keep_features = true;
+  d.best_effort = true;
+  Mesh out = decimate_mesh(mesh, d);
+  // Kept sharp edges and seams can stop the collapses early on a noisy scan (every bump is a crease):
+  // then only the sharpest edges are kept.
+  if (out.num_faces() > 1.3 * target) {
+    d.feature_angle = 75;
+    Mesh again = decimate_mesh(mesh, d);
+    if (again.num_faces() < out.num_faces()) out = std::move(again);
+  }
+  ValidateOptions repair;
+  validate_mesh(out, repair);  // drops a degenerate sliver a collapse may leave
+  return out;
+}
+
+// Printed extent along the size option's axis, the one a suggestion names (mm at `scale`).
+std::string size_option(const LayoutOptions& layout, const Mesh& mesh, double scale, double factor) {
+  const BoundingBox bb = bounding_box(mesh.positions);
+  const Vec3 ext = bb.max - bb.min;
+  const char* name = "--height";
+  double printed = ext.y() * scale;
+  if (layout.size_mode == SizeMode::Width) name = "--width", printed = ext.x() * scale;
+  if (layout.size_mode == SizeMode::Longest) name = "--longest", printed = ext.maxCoeff() * scale;
+  const double mm = std::ceil(printed * factor / 10.0) * 10.0;
+  return std::string(name) + " " + std::to_string(static_cast<long>(mm)) + "mm";
+}
+
+}  // namespace
+
+void add_face_budget_options(CLI::App* cmd, FaceBudgetOptions& o) {
+  const std::string g = "Face count";
+  cmd->add_option("--faces", o.faces,
+                  "auto (default): decimate a dense model until its median printed edge reaches --min-edge; "
+                  "N: about N faces; all: every face")
+      ->group(g)
+      ->each([&o](const std::string&) { o.faces_given = true; });
+  cmd->add_option("--min-edge", o.min_edge, "Median printed edge --faces auto aims for (default 8mm)")
+      ->group(g)
+      ->transform(length_mm());
+}
+
+void check_face_budget(const FaceBudgetOptions& o) {
+  if (o.faces != "auto" && o.faces != "all") parse_count(o.faces);
+  if (!(o.min_edge > 0 && o.min_edge <= 200)) throw UsageError("--min-edge must be in (0, 200] mm");
+}
+
+std::string grouped(long n) {
+  std::string digits = std::to_string(std::abs(n)), out;
+  for (size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ' ';
+    out += digits[i];
+  }
+  return (n < 0 ? "-" : "") + out;
+}
+
+double expected_scale(const Mesh& mesh, const LayoutOptions& layout) {
+  const BoundingBox bb = bounding_box(mesh.positions);
+  const Vec3 ext = bb.empty() ? Vec3(0, 0, 0) : Vec3(bb.max - bb.min);
+  auto per = [&](double e) { return e > 0 ? layout.size / e : 0.0; };
+  switch (layout.size_mode) {
+    case SizeMode::Height: return per(ext.y());
+    case SizeMode::Width: return per(ext.x());
+    case SizeMode::Longest: return per(ext.maxCoeff());
+    case SizeMode::Scale: return layout.size;
+    case SizeMode::Fit: break;
+  }
+  const double w = layout.paper.width - 2 * layout.margin, h = layout.paper.height - 2 * layout.margin - kTitleAndFooter;
+  const double area = surface_area(mesh);
+  if (!(area > 0) || w <= 0 || h <= 0) return 0.0;
+  return std::sqrt(kFitCoverage * w * h / area);
+}
+
+Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const LayoutOptions& layout,
+                       FaceBudgetReport& report, double known_scale) {
+  report = FaceBudgetReport{};
+  report.from = report.to = mesh.num_faces();
+  if (o.faces == "all") return mesh;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double scale = known_scale > 0 ? known_scale : expected_scale(mesh, layout);
+  report.expected_scale = scale;
+  int target = 0;
+  if (o.faces != "auto") {
+    target = parse_count(o.faces);
+  } else {
+    const double printed = median_edge_length(mesh) * scale;
+    if (!(printed > 0) || printed >= o.min_edge) return mesh;
+    // Edges grow as one over the square root of the face count: aim a little past --min-edge (collapses
+    // leave the edges uneven), then correct once from what came out.
+    target = std::max(4, static_cast<int>(mesh.num_faces() * std::pow(printed / (kAim * o.min_edge), 2)));
+  }
+  if (target >= mesh.num_faces()) return mesh;
+  Mesh out = decimated(mesh, target);
+  // The median edge grows more slowly than the square root rule says (collapses leave edges uneven):
+  // correct from what came out, a few times at most, while the decimater still reaches its targets.
+  for (int round = 0; o.faces == "auto" && round < 3; ++round) {
+    const double reached = median_edge_length(out) * scale;
+    if (!(reached > 0) || reached >= o.min_edge || out.num_faces() > 1.05 * target || target <= 4) break;
+    target = std::max(4, static_cast<int>(target * std::pow(reached / (kAim * o.min_edge), 2)));
+    out = decimated(mesh, target);
+  }
+  report.decimated = out.num_faces() < mesh.num_faces();
+  report.to = out.num_faces();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (report.decimated && scale > 0) {
+    // Twice the size keeps about four times the faces (edges scale with the size).
+    const double factor = std::min(2.0, std::sqrt(double(mesh.num_faces()) / report.to));
+    const long kept = std::min<long>(mesh.num_faces(), std::lround(report.to * factor * factor / 10.0) * 10);
+    report.suggestion = size_option(layout, mesh, scale, factor) + " keeps about " + grouped(kept);
+  }
+  if (!report.decimated) return mesh;
+  return out;
+}
+
+}  // namespace flowfold::cli

@@ -1,0 +1,49 @@
+#pragma once
+// How many faces the main job cuts: `--faces N|auto|all` and `--min-edge LEN` (docs/cli.md, "A face count a
+// person can build"). A dense scan printed at a page's size has edges of a millimetre or two, which nobody can
+// cut, fold or number; with `auto` the model is first decimated until its median printed edge reaches
+// --min-edge at the size the sheets will have.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "layout/layout.h"
+#include "mesh/mesh.h"
+
+namespace flowfold::cli {
+
+struct FaceBudgetOptions {
+  std::string faces = "auto";  ///< N, auto or all
+  bool faces_given = false;    ///< --faces was on the command line (then --net-json alone decimates too)
+  double min_edge = 8;         ///< mm: the median printed edge `auto` aims for
+};
+
+/// Adds --faces and --min-edge to `cmd`.
+void add_face_budget_options(CLI::App* cmd, FaceBudgetOptions& o);
+
+/// \throw UsageError for a --faces that is not a count >= 4, auto or all, or a --min-edge outside (0, 200] mm.
+void check_face_budget(const FaceBudgetOptions& o);
+
+/// What decimation did, for the summary and the title block.
+struct FaceBudgetReport {
+  bool decimated = false;
+  int from = 0, to = 0;          ///< face counts before and after
+  double seconds = 0;
+  double expected_scale = 0;     ///< mm per model unit the rule assumed (the page-fitting estimate without a size)
+  std::string suggestion;        ///< e.g. "--height 300mm keeps about 2 560": a size with more detail
+};
+
+/// The paper scale (mm per model unit) the sheets will have, known before unfolding: from the size option,
+/// or without one an estimate of the page-fitting scale from the surface area (nets of buildable face
+/// counts cover about kFitCoverage of the page area below the title block; measured, docs/cli.md).
+double expected_scale(const Mesh& mesh, const LayoutOptions& layout);
+
+/// The mesh to unfold: `mesh` itself, or decimated (OpenMesh, keeping sharp edges, boundaries, UV seams
+/// and textures) to the given count, or for `auto` to the count whose median printed edge at
+/// expected_scale (or `known_scale` when > 0: the scale a first layout found) reaches min_edge. Deterministic.
+Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const LayoutOptions& layout,
+                       FaceBudgetReport& report, double known_scale = 0);
+
+/// "19 994": digits in groups of three, as the title block and summary print counts.
+std::string grouped(long n);
+
+}  // namespace flowfold::cli

@@ -1,0 +1,132 @@
+// --faces auto|N|all and --min-edge (issue 18 item 1): a dense model is decimated before unfolding so its
+// median printed edge reaches --min-edge; the sheets and the summary say so. Checked from outside: the PDF's
+// text (pdftotext) for the note and the scale, the net JSON for the faces and their 3D edges.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "support/cli_support.h"
+#include "support/test_models.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using flowfold::test::read_file;
+using flowfold::test::run_command;
+using flowfold::test::run_flowfold;
+using flowfold::test::scratch_dir;
+using Json = nlohmann::json;
+
+std::string example(const std::string& name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
+
+// The title block's text, as a reader of the PDF gets it (pdftotext keeps the line).
+std::string pdf_text(const fs::path& pdf) { return run_command("pdftotext -layout '" + pdf.string() + "' -").out; }
+
+// "scale 0.42 mm per model unit" from the title block.
+double title_scale(const std::string& text) {
+  std::smatch m;
+  REQUIRE_MESSAGE(std::regex_search(text, m, std::regex(R"(scale ([0-9.]+) mm per model unit)")), text);
+  return std::stod(m[1]);
+}
+
+// Median 3D edge length (model units) of the faces in the net JSON, each face's three edges.
+double median_edge(const Json& net) {
+  std::vector<double> lengths;
+  for (const Json& piece : net["pieces"])
+    for (const Json& f : piece["faces"])
+      for (int k = 0; k < 3; ++k) {
+        const Json &a = f["xyz"][k], &b = f["xyz"][(k + 1) % 3];
+        lengths.push_back(std::sqrt(std::pow(a[0].get<double>() - b[0].get<double>(), 2) +
+                                    std::pow(a[1].get<double>() - b[1].get<double>(), 2) +
+                                    std::pow(a[2].get<double>() - b[2].get<double>(), 2)));
+      }
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
+}
+
+// Runs the main job with `options`, returns the net JSON and the PDF's text.
+struct Job {
+  int code = -1;
+  std::string out, text;
+  Json net;
+};
+Job run_job(const std::string& model, const std::string& options, const fs::path& dir) {
+  Job job;
+  const fs::path pdf = dir / "out.pdf", json = dir / "net.json";
+  const auto r = run_flowfold("'" + model + "' -o " + pdf.string() + " --net-json " + json.string() + " " + options);
+  job.code = r.code;
+  job.out = r.out;
+  if (r.code != 0) return job;
+  job.text = pdf_text(pdf);
+  job.net = Json::parse(read_file(json));
+  return job;
+}
+
+}  // namespace
+
+TEST_CASE("--min-edge on the icosphere: decimated until the median printed edge reaches it, and said so") {
+  const fs::path dir = scratch_dir("min-edge");
+  const Job job = run_job(example("icosphere.obj"), "--min-edge 25mm --max-iterations 3000 --time-limit 0", dir);
+  INFO(job.out);
+  REQUIRE(job.code == 0);
+  const int faces = job.net["source"]["faces"].get<int>();
+  CHECK(faces < 320);
+  CHECK(median_edge(job.net) * title_scale(job.text) >= 25.0);
+  CHECK(job.text.find("decimated from 320 to " + std::to_string(faces) + " faces") != std::string::npos);
+  CHECK(job.out.find("decimated from 320 to " + std::to_string(faces) + " faces") != std::string::npos);
+  CHECK(job.out.find("--faces all keeps every face") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("--faces all keeps every face, --faces N decimates to about N, --net-json alone never decimates") {
+  const fs::path dir = scratch_dir("faces");
+  const std::string budget = " --max-iterations 3000 --time-limit 0 ";
+  const Job all = run_job(example("icosphere.obj"), "--faces all --min-edge 25mm" + budget, dir);
+  REQUIRE(all.code == 0);
+  CHECK(all.net["source"]["faces"] == 320);
+  CHECK(all.text.find("decimated") == std::string::npos);
+
+  const Job n = run_job(example("icosphere.obj"), "--faces 100" + budget, dir);
+  REQUIRE(n.code == 0);
+  CHECK(std::abs(n.net["source"]["faces"].get<int>() - 100) <= 4);
+  CHECK(n.text.find("decimated from 320 to") != std::string::npos);
+
+  const fs::path json = dir / "alone.json";
+  REQUIRE(run_flowfold(example("icosphere.obj") + " --min-edge 25mm -q --net-json " + json.string() + budget).code == 0);
+  CHECK(Json::parse(read_file(json))["source"]["faces"] == 320);
+  CHECK(run_flowfold(example("icosphere.obj") + " --faces 3 --net-json " + json.string()).code == 2);
+  CHECK(run_flowfold(example("icosphere.obj") + " --faces lots --net-json " + json.string()).code == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a dense real scan with defaults: decimated, median printed edge >= 8 mm, named on the sheet") {
+  const std::string bunny = flowfold::test::fetched_model("bunny/bunny.obj");
+  if (bunny.empty()) {
+    MESSAGE("FLOWFOLD_TEST_MODELS (the bunny) missing: skipped");
+    return;
+  }
+  const fs::path dir = scratch_dir("dense");
+  const Job job = run_job(bunny, "--max-iterations 20000 --time-limit 0", dir);
+  INFO(job.out);
+  REQUIRE(job.code == 0);
+  const int faces = job.net["source"]["faces"].get<int>();
+  CHECK(faces < 3674);
+  CHECK(faces > 100);
+  CHECK(median_edge(job.net) * title_scale(job.text) >= 8.0);
+  CHECK(job.text.find("decimated from 3 674 to " + std::to_string(faces) + " faces") != std::string::npos);
+  // The suggestion names a size for more detail.
+  CHECK(job.text.find("more detail: --height") != std::string::npos);
+  // With an explicit size the same rule holds at that size.
+  const Job tall = run_job(bunny, "--height 20cm --max-iterations 20000 --time-limit 0", dir);
+  REQUIRE(tall.code == 0);
+  CHECK(median_edge(tall.net) * title_scale(tall.text) >= 8.0 * 0.95);
+  CHECK(tall.net["source"]["faces"].get<int>() > faces);
+  fs::remove_all(dir);
+}
