@@ -28,10 +28,10 @@ std::function<int()> setup_decimate(CLI::App& app, const GlobalOptions& global) 
   cmd->add_option("--weld-tolerance", args->weld_tolerance, "Weld corners closer than this (relative to the bbox diagonal)");
   return [args, &global] {
     if (args->faces < 4) throw UsageError("--faces must be at least 4");
+    check_outputs({args->in}, {{"-o", args->out}});
     check_output_path(args->out);
     LoadOptions load;
     load.weld_tolerance = args->weld_tolerance;
-    check_outputs({args->in}, {{"-o", args->out}});
     const Mesh mesh = load_valid_mesh(args->in, load);
     // docs/cli.md promises a result within 1% of N, so a model already below N is refused, not copied.
     if (mesh.num_faces() < args->faces)

@@ -15,7 +15,7 @@ void check_output_path(const std::string& path) {
   const fs::path target(path);
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   std::error_code ec;
-  if (fs::is_directory(target, ec)) throw OutputError(path, "cannot write: it is a folder");
+  if (fs::is_directory(target, ec)) throw OutputError(path, "is a directory");  // as check_outputs says it
   const fs::file_status st = fs::status(folder, ec);
   if (!fs::exists(st)) throw OutputError(path, "cannot write: the folder " + folder.string() + " does not exist");
   if (!fs::is_directory(st)) throw OutputError(path, "cannot write: " + folder.string() + " is not a folder");

@@ -130,7 +130,7 @@ TEST_CASE("an output that cannot be written is refused before the unfold, naming
   CHECK(r.out.find(".x.pdf.tmp") == std::string::npos);  // never a temporary file's name
   r = run_flowfold(example("cube.obj") + " -o " + dir.string());
   CHECK(r.code == 6);
-  CHECK(r.out.find("it is a folder") != std::string::npos);
+  CHECK(r.out.find("is a directory") != std::string::npos);
   r = run_flowfold(example("cube.obj") + " --net-json " + missing_folder + ".json");
   CHECK(r.code == 6);
   CHECK(r.out.find(missing_folder + ".json") != std::string::npos);
