@@ -141,7 +141,7 @@ std::string written_part(const SheetsWritten& sheets, const std::vector<std::str
 // The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
 // they were made, the worst distance, time, the files written.
 void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r, const FaceBudgetReport& budget,
-                   const SheetsWritten& sheets, const std::string& written) {
+                   double min_edge, const SheetsWritten& sheets, const std::string& written) {
   std::vector<std::string> parts;
   const size_t pieces = r.net.pieces.size();
   std::string head = std::to_string(mesh.num_faces()) + " faces, " + plural(static_cast<long>(pieces), "piece") + ", " +
@@ -176,9 +176,15 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
                     (budget.suggestion.empty() ? "" : " (" + budget.suggestion + ", --faces all keeps every face)"));
   }
   if (sheets.scale > 0) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "median printed edge %.1f mm", median_edge_length(mesh) * sheets.scale);
+    char buf[160];
+    const double printed = median_edge_length(mesh) * sheets.scale;
+    std::snprintf(buf, sizeof buf, "median printed edge %.1f mm", printed);
     parts.push_back(buf);
+    if (budget.floored && printed < min_edge) {
+      std::snprintf(buf, sizeof buf,
+                    "below --min-edge %.0f mm even decimated (small parts or kept edges): give a larger size", min_edge);
+      parts.push_back(buf);
+    }
   }
   if (!written.empty()) parts.push_back(written);
   std::string line = "flowfold: " + path + ": ";
@@ -260,8 +266,8 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
                        plan.layout.size_mode == SizeMode::Fit && run.sheets.scale > 0;
          ++pass) {
       const double printed = median_edge_length(run.mesh) * run.sheets.scale;
-      if (printed >= args->faces.min_edge && !(run.budget.decimated && printed > kOvershoot * args->faces.min_edge))
-        break;
+      const bool short_of = printed < args->faces.min_edge && !run.budget.floored;  // fewer faces are to be had
+      if (!short_of && !(run.budget.decimated && printed > kOvershoot * args->faces.min_edge)) break;
       run = run_once(loaded, *args, options, plan, budget_applies, run.sheets.scale);
     }
     progress.clear();
@@ -292,7 +298,7 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     }
     SheetsWritten sheets;
     if (!args->out.empty()) sheets = write_laid_out_sheets(run.sheets, mesh, plan, args->layout);
-    if (!global.quiet) print_summary(args->path, mesh, result, budget, sheets, written_part(sheets, others));
+    if (!global.quiet) print_summary(args->path, mesh, result, budget, args->faces.min_edge, sheets, written_part(sheets, others));
     return result.net.overlaps == 0 ? kExitOk : kExitIncomplete;
   };
 }

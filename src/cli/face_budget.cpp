@@ -141,6 +141,7 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
     target = std::max(4, static_cast<int>(target * std::pow(reached / (kAim * o.min_edge), 2)));
     out = decimated(mesh, target);
   }
+  report.floored = o.faces == "auto" && out.num_faces() > 1.05 * target;
   report.decimated = out.num_faces() < mesh.num_faces();
   report.to = out.num_faces();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

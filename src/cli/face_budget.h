@@ -29,6 +29,9 @@ struct FaceBudgetReport {
   int from = 0, to = 0;          ///< face counts before and after
   double seconds = 0;
   double expected_scale = 0;     ///< mm per model unit the rule assumed (the page-fitting estimate without a size)
+  /// The decimater stopped short of the count --min-edge asked for (kept features, or many small parts of
+  /// a few faces each): fewer faces cannot be had this way, and a larger size is the way to longer edges.
+  bool floored = false;
   std::string suggestion;        ///< e.g. "--height 300mm keeps about 2 560": a size with more detail
 };
 
