@@ -80,6 +80,8 @@ bool fs_write(std::string* err, const std::string&, const std::vector<unsigned c
   return false;
 }
 
+bool is_data_uri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
+
 // What embedded images may keep: the bytes of the images a material's base colour shows, in all no more than
 // the file and its buffers hold (several image entries on one large bufferView would each copy it).
 struct ImageBudget {
@@ -93,6 +95,8 @@ bool keep_image_bytes(tinygltf::Image* image, const int index, std::string* err,
   ImageBudget& budget = *static_cast<ImageBudget*>(user);
   image->as_is = true;
   if (index < 0 || index >= static_cast<int>(budget.used.size()) || !budget.used[index] || size <= 0) return true;
+  // An external image is printed from its path (a file that is also a buffer does reach here): no copy.
+  if (!image->uri.empty() && !is_data_uri(image->uri)) return true;
   if (static_cast<uint64_t>(size) > budget.left) {
     if (err) *err += "embedded images copy more bytes than the file and its buffers hold\n";
     return false;
@@ -142,7 +146,6 @@ std::string_view glb_json(std::string_view bytes, const std::string& path) {
   return bytes.substr(20, chunk_length);
 }
 
-bool is_data_uri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
 
 // Extensions a file may require that we honour (texture transform, quantized attributes read as any
 // component type) or that only change shading a paper model cannot show (unlit).
