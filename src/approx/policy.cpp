@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "approx/approximate.h"
+#include "approx/flat_fallback.h"
 #include "approx/hausdorff.h"
 #include "approx/sub_mesh.h"
 #include "core/error.h"
@@ -199,9 +200,33 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
 
   TabuOptions tabu = options.tabu;
   if (options.progress) tabu.progress = options.progress;
+  std::shared_ptr<const FlatRegions> flat;
+  if (options.keep_flat_faces) {
+    auto found = std::make_shared<FlatRegions>(find_flat_regions(mesh, topo, options.flat));
+    if (!found->empty()) flat = std::move(found);
+  }
+  tabu.flat = flat;
+  // With flat faces kept whole, a third of the budget: the rest goes to freeing them where that is the only way.
+  if (flat && tabu.time_limit > 0) tabu.time_limit = options.tabu.time_limit / 3;
   TabuResult tabu_result = tabu_unfold(mesh, topo, tabu);
-  const std::vector<int> piece_overlaps = std::move(tabu_result.piece_overlaps);
+  std::vector<int> piece_overlaps = std::move(tabu_result.piece_overlaps);
   out = from_tabu(std::move(tabu_result));
+  if (flat) {
+    out.net.face_region = flat->region;
+    out.net.flat_length_error = flat->max_length_error;
+    if (!out.overlap_free) {
+      TabuOptions fallback = options.tabu;
+      if (options.progress) fallback.progress = options.progress;
+      if (fallback.time_limit > 0) fallback.time_limit = options.tabu.time_limit - seconds_since(t0);
+      out.flat_faces_cut = free_flat_faces_where_needed(mesh, fallback, options.flat, out.net, piece_overlaps, out.notes);
+      out.overlap_free = out.net.overlaps == 0;
+    }
+  }
+  if (options.polish_seams) {
+    SeamPolishOptions polish;
+    polish.flat = flat;
+    out.polish = polish_seams(mesh, topo, out.net, polish);
+  }
   for (std::size_t k = 0; k < out.net.pieces.size(); ++k) {
     PieceOutcome p;
     p.faces = static_cast<int>(out.net.pieces[k].faces.size());
@@ -217,6 +242,8 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
   const Net tabu_net = out.net;
   if (options.exact) {  // segmentation: always buildable
     out.net = segment_net(mesh, topo, tabu_net);
+    out.net.face_region = tabu_net.face_region;
+    out.net.flat_length_error = tabu_net.flat_length_error;
     out.overlap_free = true;
     std::vector<int> piece_of(mesh.num_faces(), -1);  // Tabu's piece of each face
     for (std::size_t k = 0; k < tabu_net.pieces.size(); ++k)

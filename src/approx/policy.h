@@ -13,7 +13,9 @@
 
 #include "core/progress.h"
 #include "mesh/topology.h"
+#include "unfold/flat_regions.h"
 #include "unfold/net.h"
+#include "unfold/seam_polish.h"
 #include "unfold/tabu.h"
 
 namespace flowfold {
@@ -32,6 +34,12 @@ struct UnfoldPolicyOptions {
   /// overlaps are forced (a fan whose angles add up to more than 2π) that floor alone was millions of
   /// iterations per step. Pieces of thousands of faces never reach the cap within their time share.
   long step_iterations_per_face = 1000;
+  /// Keep the model's flat faces whole (unfold/flat_regions.h): Tabu never cuts inside one, and only a piece that
+  /// has no such net within the budget is unfolded again with its flat faces free (the notes say so).
+  bool keep_flat_faces = true;
+  FlatRegionOptions flat;
+  /// After Tabu, move seams of its overlap-free pieces onto sharp edges and shorten them (unfold/seam_polish.h).
+  bool polish_seams = true;
   ProgressCallback progress;
 };
 
@@ -60,6 +68,8 @@ struct UnfoldOutcome {
   double seconds = 0.0;
   std::vector<std::string> notes;    ///< what was tried and why it was skipped or failed (per piece), for --verbose
   std::vector<PieceOutcome> pieces;  ///< one per piece of Tabu's net, in its order; empty for a single-flow method
+  int flat_faces_cut = 0;            ///< pieces Tabu unfolded only once their flat faces were free to be cut
+  SeamPolishResult polish;           ///< what seam polishing did (auto and tabu routes)
 };
 
 /// Unfolds `mesh` (validated; topo = build_topology of it) by the chosen route.

@@ -27,6 +27,10 @@ void add_unfold_options(CLI::App* cmd, UnfoldCliOptions& o) {
       ->capture_default_str();
   cmd->add_option("--start", o.start, "Start tree: greedy (default), steepest (Steepest Edge) or bfs")
       ->capture_default_str();
+  cmd->add_option("--flat-faces", o.flat_faces,
+                  "keep: no cut inside a flat face of the model unless no net allows it; cut: every triangle free")
+      ->capture_default_str();
+  cmd->add_flag("!--no-polish", o.polish_seams, "Skip seam polishing (moving cuts onto sharp edges after Tabu)");
 }
 
 UnfoldPolicyOptions to_policy_options(const UnfoldCliOptions& o) {
@@ -56,6 +60,10 @@ UnfoldPolicyOptions to_policy_options(const UnfoldCliOptions& o) {
     throw UsageError("no budget: give --time-limit or --max-iterations a positive value");
   if (o.exact && o.method != "auto" && o.method != "tabu" && o.method != "tabu-plain")
     throw UsageError("--exact forbids approximation, so it cannot go with --method " + o.method);
+  if (o.flat_faces != "keep" && o.flat_faces != "cut")
+    throw UsageError("unknown --flat-faces '" + o.flat_faces + "' (keep, cut)");
+  p.keep_flat_faces = o.flat_faces == "keep";
+  p.polish_seams = o.polish_seams;
   p.exact = o.exact;
   p.tabu.seed = o.seed;
   p.tabu.time_limit = o.time_limit;

@@ -19,10 +19,12 @@ struct UnfoldCliOptions {
   double approx_time_limit = 60.0; ///< seconds for the approximation routes together; 0 = none
   long step_max_iterations = 0;    ///< Tabu iterations per reverse flow step; 0 = none
   std::string start = "greedy";    ///< greedy | steepest | bfs
+  std::string flat_faces = "keep"; ///< keep (flat faces stay whole where a net allows) | cut (every triangle free)
+  bool polish_seams = true;        ///< move seams onto sharp edges after Tabu (--no-polish turns it off)
 };
 
 /// Adds --method, --exact, --seed, --time-limit, --max-iterations, --approx-time-limit, --step-iterations,
-/// --start to `cmd`, writing into `o`.
+/// --start, --flat-faces, --no-polish to `cmd`, writing into `o`.
 void add_unfold_options(CLI::App* cmd, UnfoldCliOptions& o);
 
 /// The policy options for `o`. \throw UsageError for an unknown method or start, a negative budget, or no

@@ -33,6 +33,12 @@ struct Net {
   bool approximated = false;
   NetApproximation approximation;              ///< set when approximated
   double scale = 1.0;                          ///< corners = scale × isometric image of positions
+  /// #F (or empty) the model's flat face each triangle belongs to (unfold/flat_regions.h), -1 for a triangle that
+  /// is a face alone. Tells layout and the figures which cuts run inside a flat face.
+  std::vector<int> face_region;
+  /// Largest relative change of an edge length from laying a flat face's triangles in one plane (0 for faces
+  /// that are exactly planar; at most 1 - cos of the flatness tolerance). Other edges keep their lengths exactly.
+  double flat_length_error = 0.0;
 
   int num_faces() const { return static_cast<int>(parent.size()); }
 };

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "unfold/flat_regions.h"
+
 namespace flowfold {
 
 namespace {
@@ -82,7 +84,8 @@ std::vector<int> breadth_first_tree(const Mesh& mesh, const Topology& topo) {
   return parent;
 }
 
-Net make_net(const Mesh& mesh, const Topology& topo, const std::vector<int>& parent) {
+Net make_net(const Mesh& mesh, const Topology& topo, const std::vector<int>& parent,
+             std::shared_ptr<const FlatRegions> flat) {
   const int n = mesh.num_faces();
   if (static_cast<int>(parent.size()) != n) throw std::invalid_argument("make_net: parent has the wrong size");
   std::vector<std::vector<int>> children(n);
@@ -103,16 +106,19 @@ Net make_net(const Mesh& mesh, const Topology& topo, const std::vector<int>& par
   net.corners.assign(n, Corners2{Vec2::Zero(), Vec2::Zero(), Vec2::Zero()});
   std::vector<char> placed(n, 0);
   int num_placed = 0;
+  FlatPlacer placer(std::move(flat));
+  placer.begin();  // one traversal: every region lies in one piece
   for (int root : roots) {
     NetPiece piece;
     piece.root = root;
-    net.corners[root] = place_root_face(mesh, root);
+    net.corners[root] = placer.place(root, -1, place_root_face(mesh, root));
     placed[root] = 1;
     piece.faces.push_back(root);
     for (size_t head = 0; head < piece.faces.size(); ++head) {
       const int f = piece.faces[head];
       for (int c : children[f]) {
-        net.corners[c] = place_child_face(mesh, topo, c, shared_edge(topo, c, f), net.corners[f]);
+        const int k = shared_edge(topo, c, f);
+        net.corners[c] = placer.place(c, k, place_child_face(mesh, topo, c, k, net.corners[f]));
         placed[c] = 1;
         piece.faces.push_back(c);
       }

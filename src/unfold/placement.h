@@ -2,6 +2,7 @@
 // Isometric 2D placement of faces along an unfold tree, and the simplest tree (breadth-first).
 // Face indices are mesh face indices (0-based); parent[f] == -1 at the root of each piece.
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -9,6 +10,8 @@
 #include "unfold/net.h"
 
 namespace flowfold {
+
+struct FlatRegions;
 
 /// 2D corners of a face, in the order of mesh.faces[f], counter-clockwise.
 using Corners2 = std::array<Vec2, 3>;
@@ -40,7 +43,9 @@ std::vector<int> breadth_first_tree(const Mesh& mesh, const Topology& topo);
 /// Places every face isometrically by unfolding from its piece's root along `parent` (double precision),
 /// every face CCW, and fills Net::pieces (one per tree, faces parents first, pieces in order of their roots' face index).
 /// `positions` = mesh.positions, overlaps = 0 (not counted here), scale = 1.
+/// With `flat`, the faces of each flat region are placed as one rigid polygon (unfold/flat_regions.h).
 /// \throw std::invalid_argument when `parent` is not a forest of dual edges.
-Net make_net(const Mesh& mesh, const Topology& topo, const std::vector<int>& parent);
+Net make_net(const Mesh& mesh, const Topology& topo, const std::vector<int>& parent,
+             std::shared_ptr<const FlatRegions> flat = nullptr);
 
 }  // namespace flowfold

@@ -82,6 +82,10 @@ class Solver {
     first_stamp_.assign(mesh.num_faces(), 0);
     first_pos_.assign(mesh.num_faces(), 0);
     clear_after_ = opt_.clear_after > 0 ? opt_.clear_after : 10 * static_cast<long>(tabu_length(topo));
+    if (opt_.flat && !opt_.flat->empty()) {
+      if (opt_.flat->num_faces() != mesh.num_faces()) throw std::invalid_argument("tabu_unfold: flat regions of another mesh");
+      flat_ = opt_.flat;
+    }
   }
 
   TabuResult run() {
@@ -149,7 +153,7 @@ class Solver {
     result.longest_stall = std::max(result.longest_stall, iterations - last_gain);  // the last stretch too
     save_if_best();
     // Placed afresh for the pieces and parents, then given the saved corners back (bit for bit what was counted).
-    result.net = make_net(mesh_, topo_, best_parent_);
+    result.net = make_net(mesh_, topo_, best_parent_, flat_);
     result.net.corners = best_corners_;
     result.overlaps = best_total_;
     result.net.overlaps = best_total_;
@@ -174,7 +178,7 @@ class Solver {
   // A new tree and overlap index for `parent`; the faces `kept` keep their corners from `kept_corners`.
   void reset(const std::vector<int>& parent, const std::vector<int>& kept = {},
              const std::vector<Corners2>& kept_corners = {}) {
-    tree_ = std::make_unique<UnfoldTree>(mesh_, topo_, parent);
+    tree_ = std::make_unique<UnfoldTree>(mesh_, topo_, flat_ ? with_locked_edges(topo_, *flat_, parent) : parent, flat_);
     tree_->restore_corners(kept, kept_corners);
     index_ = std::make_unique<OverlapIndex>(all_faces_, tree_->all_corners(), component_, cell_);
     all_moved_ = true;
@@ -224,6 +228,7 @@ class Solver {
         suited.push_back(static_cast<int>(c));
     TabuOptions coarse = opt_;
     coarse.start_parent.clear();
+    coarse.flat = nullptr;  // the regions are the fine mesh's; the fine tree takes their locked edges in reset()
     if (opt_.time_limit > 0) coarse.time_limit = opt_.time_limit / 4 / std::max<size_t>(1, suited.size());
     coarse.progress = nullptr;
     if (opt_.progress)
@@ -501,7 +506,7 @@ class Solver {
     for (int v = f; tree_->parent(v) >= 0; v = tree_->parent(v)) {
       if (opt_.climb_limit > 0 && climbed >= opt_.climb_limit) break;
       ++climbed;
-      candidates_.push_back({v});
+      if (!locked(v)) candidates_.push_back({v});
       on_path_[v] = path_stamp_;
     }
     if (at_partner && (opt_.fan_moves || swaps)) {
@@ -516,7 +521,7 @@ class Solver {
           for (int x : vertex_faces_[w])
             if (on_path_[x] < path_stamp_ && tree_->parent(x) >= 0) {  // not on the path nor added yet
               on_path_[x] = path_stamp_ + 1;
-              candidates_.push_back({x, -1, -1, true});
+              if (!locked(x)) candidates_.push_back({x, -1, -1, true});
             }
         if (swaps) collect_swaps_at(w);
       }
@@ -550,6 +555,7 @@ class Solver {
         if (y < 0 || tree_->is_hinge(x, k)) continue;
         if (mesh_.faces[x][k] != w && mesh_.faces[x][(k + 1) % 3] != w) continue;  // edge k does not end at w
         if (y < x) continue;  // y has the edge's corner w too: the edge is taken when x is the smaller face
+        if (flat_ && flat_->same_region(x, y)) continue;  // a closed cut: the cycle is all locked
         if (tabu_.contains(x, y) || tabu_.contains(y, x)) continue;
         const int lca = lowest_common_ancestor(x, y);
         if (lca < 0) continue;
@@ -557,7 +563,7 @@ class Solver {
           if (end == lca) continue;  // the cycle comes down to it from the other end only
           int taken = 0;
           for (int a = tree_->parent(end); a >= 0 && a != lca && taken < opt_.swap_depth; a = tree_->parent(a), ++taken)
-            if (!opt_.swap_on_path || on_path_[a] == path_stamp_) candidates_.push_back({a, x, k, true});
+            if ((!opt_.swap_on_path || on_path_[a] == path_stamp_) && !locked(a)) candidates_.push_back({a, x, k, true});
         }
       }
   }
@@ -592,6 +598,12 @@ class Solver {
     return -1;
   }
 
+  // Whether v's link to its parent is a locked edge of a flat region (never cut).
+  bool locked(int v) const {
+    const int k = tree_->parent_edge(v);
+    return flat_ && k >= 0 && flat_->locked[v][k];
+  }
+
   // Keeps the per-piece count and the faces of overlapping pieces up to date after a move in `piece`.
   void note_piece_change(int piece, int change) {
     const int was = piece_count_[piece];
@@ -607,6 +619,7 @@ class Solver {
   Rng rng_;
   TabuList tabu_;
   double cell_;
+  std::shared_ptr<const FlatRegions> flat_;  // null without flat regions
   long clear_after_ = 1;
   bool started_ = false;     // a start tree was made (the multilevel start is tried for the first one only)
   bool multilevel_ = false;  // some piece's first start tree is the multilevel one

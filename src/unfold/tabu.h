@@ -8,11 +8,13 @@
 // max_iterations run with the iteration count it reached (which depends on the machine). The multilevel
 // start's coarse run follows the same rule (it stops by success, its max_iterations or its share of the time).
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/progress.h"
 #include "mesh/mesh.h"
 #include "mesh/topology.h"
+#include "unfold/flat_regions.h"
 #include "unfold/initial_tree.h"
 #include "unfold/net.h"
 
@@ -104,6 +106,9 @@ struct TabuOptions {
   /// cost more than the cut-offs save below ~5 000 faces (a few %), less above: bumpy 20 480 14 % fewer faces
   /// placed, 6 % faster (docs/benchmarks.md, "Session 7"). < 0: one search (the paper).
   int first_pass_delta = -1;
+  /// Keep these flat regions whole (unfold/flat_regions.h, found on this mesh): every start tree is given their
+  /// locked edges, no move cuts one, and each region is placed as one rigid polygon. Null: every triangle is free.
+  std::shared_ptr<const FlatRegions> flat;
   ProgressCallback progress;     ///< called about 4 times a second with stage "tabu"
 };
 

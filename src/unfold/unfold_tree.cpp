@@ -4,9 +4,10 @@
 
 namespace flowfold {
 
-UnfoldTree::UnfoldTree(const Mesh& mesh, const Topology& topo, const std::vector<int>& parent)
-    : mesh_(mesh), topo_(topo) {
-  const Net net = make_net(mesh, topo, parent);  // validates the forest and places every face
+UnfoldTree::UnfoldTree(const Mesh& mesh, const Topology& topo, const std::vector<int>& parent,
+                       std::shared_ptr<const FlatRegions> flat)
+    : mesh_(mesh), topo_(topo), placer_(flat) {
+  const Net net = make_net(mesh, topo, parent, flat);  // validates the forest and places every face
   const int n = mesh.num_faces();
   parent_ = parent;
   parent_edge_.assign(n, -1);

@@ -8,6 +8,7 @@
 
 #include "mesh/mesh.h"
 #include "mesh/topology.h"
+#include "unfold/flat_regions.h"
 #include "unfold/net.h"
 #include "unfold/placement.h"
 
@@ -16,8 +17,10 @@ namespace flowfold {
 class UnfoldTree {
  public:
   /// `parent` per face (-1 at each piece's root), a forest over dual edges; every face is placed.
-  /// The mesh and topology must outlive the tree. \throw std::invalid_argument for a bad forest.
-  UnfoldTree(const Mesh& mesh, const Topology& topo, const std::vector<int>& parent);
+  /// The mesh and topology must outlive the tree. With `flat`, each flat region is placed as one rigid polygon
+  /// (\pre `parent` holds its locked edges, and moves never cut them). \throw std::invalid_argument for a bad forest.
+  UnfoldTree(const Mesh& mesh, const Topology& topo, const std::vector<int>& parent,
+             std::shared_ptr<const FlatRegions> flat = nullptr);
 
   int num_faces() const { return static_cast<int>(parent_.size()); }
   int parent(int f) const { return parent_[f]; }
@@ -146,6 +149,7 @@ class UnfoldTree {
   mutable unsigned visit_stamp_ = 0;
   mutable std::vector<int> order_;
   mutable std::vector<int> pos_;
+  mutable FlatPlacer placer_;  // rigid placement of flat regions (inactive without them)
 };
 
 // ---- template bodies ----
@@ -156,7 +160,8 @@ bool UnfoldTree::place_side_from(int start, int start_edge, const Corners2& anch
   out.resize(split_.faces.size());
   order_.clear();
   ++visit_stamp_;
-  out[pos_[start]] = place_child_on_hinge(topo_, start, start_edge, frame_[start][start_edge], anchor);
+  placer_.begin();
+  out[pos_[start]] = placer_.place(start, start_edge, place_child_on_hinge(topo_, start, start_edge, frame_[start][start_edge], anchor));
   visit_[start] = visit_stamp_;
   order_.push_back(start);
   if (!visit(start, out[pos_[start]])) return false;
@@ -168,7 +173,7 @@ bool UnfoldTree::place_side_from(int start, int start_edge, const Corners2& anch
       if (mark_[g] != stamp_ || visit_[g] == visit_stamp_) continue;
       visit_[g] = visit_stamp_;
       const int kg = topo_.neighbor_edge[f][k];
-      out[pos_[g]] = place_child_on_hinge(topo_, g, kg, frame_[g][kg], out[pos_[f]]);
+      out[pos_[g]] = placer_.place(g, kg, place_child_on_hinge(topo_, g, kg, frame_[g][kg], out[pos_[f]]));
       order_.push_back(g);
       if (!visit(g, out[pos_[g]])) return false;
     }

@@ -1,0 +1,217 @@
+#include "unfold/seam_polish.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+
+#include "unfold/overlap_index.h"
+#include "unfold/unfold_tree.h"
+
+namespace flowfold {
+
+namespace {
+
+// A cut edge as its first side (face, edge) with its cost.
+struct CutEdge {
+  double cost;
+  int edge, x, kx;
+};
+
+class Polisher {
+ public:
+  Polisher(const Mesh& mesh, const Topology& topo, const Net& net, const SeamPolishOptions& options)
+      : mesh_(mesh), topo_(topo), opt_(options), flat_(options.flat && !options.flat->empty() ? options.flat : nullptr),
+        tree_(mesh, topo, net.parent, flat_) {
+    const int n = mesh.num_faces();
+    std::vector<int> all(n);
+    std::iota(all.begin(), all.end(), 0);
+    tree_.restore_corners(all, net.corners);  // the bits that were counted overlap-free
+    face_components(topo, component_);
+    cell_ = mean_edge_length(mesh);
+    if (!(cell_ > 0.0) || !std::isfinite(cell_)) cell_ = 1.0;
+    index_ = std::make_unique<OverlapIndex>(all, tree_.all_corners(), component_, cell_);
+    scratch_.resize(n);
+    normal_.resize(n);
+    for (int f = 0; f < n; ++f) {
+      const Vec3 a = face_area_vector(mesh.positions, mesh.faces[f]);
+      const double len = a.norm();
+      normal_[f] = len > 0.0 ? Vec3(a / len) : Vec3::Zero();
+    }
+    const int nc = *std::max_element(component_.begin(), component_.end()) + 1;
+    open_.assign(nc, 1);
+    for (int f : index_->overlapping_faces()) open_[component_[f]] = 0;
+    if (flat_)
+      for (int f = 0; f < n; ++f)
+        for (int k = 0; k < 3; ++k)
+          if (flat_->locked[f][k] && !tree_.is_hinge(f, k)) open_[component_[f]] = 0;
+    mark_.assign(n, 0);
+    budget_ = opt_.max_faces_placed > 0 ? opt_.max_faces_placed : 40L * n;
+  }
+
+  SeamPolishResult run(Net& net) {
+    SeamPolishResult r;
+    r.cost_before = total_cost();
+    for (int pass = 0; pass < opt_.passes && placed_ < budget_; ++pass) {
+      bool changed = false;
+      for (const CutEdge& c : cut_edges()) {
+        if (placed_ >= budget_) break;
+        if (tree_.is_hinge(c.x, c.kx)) continue;
+        if (try_hinge(c)) {
+          changed = true;
+          ++r.swaps;
+        }
+      }
+      if (!changed) break;
+    }
+    r.cost_after = total_cost();
+    r.faces_placed = placed_;
+    if (r.swaps > 0) {
+      const Net polished = tree_.to_net(mesh_);
+      net.parent = polished.parent;
+      net.corners = polished.corners;
+      net.pieces = polished.pieces;
+    }
+    return r;
+  }
+
+ private:
+  double cost(int f, int k) const {
+    const int g = topo_.neighbor[f][k];
+    const double len = (mesh_.corner(f, (k + 1) % 3) - mesh_.corner(f, k)).norm();
+    return seam_cost(len, normal_[f], normal_[g]);
+  }
+
+  // A glued edge, as polishing sees it: manifold, not a hinge, not inside a flat region (a closed cut).
+  bool is_cut(int f, int k) const {
+    const int g = topo_.neighbor[f][k];
+    return g >= 0 && !tree_.is_hinge(f, k) && !(flat_ && flat_->same_region(f, g));
+  }
+
+  double total_cost() const {
+    double sum = 0.0;
+    for (const Edge& e : topo_.edges) {
+      if (e.sides.size() != 2) continue;
+      const auto [f, k] = e.sides[0];
+      if (is_cut(f, k)) sum += cost(f, k);
+    }
+    return sum;
+  }
+
+  // The cut edges of the open pieces, costliest first (ties in edge order).
+  std::vector<CutEdge> cut_edges() const {
+    std::vector<CutEdge> out;
+    for (int e = 0; e < topo_.num_edges(); ++e) {
+      const Edge& edge = topo_.edges[e];
+      if (edge.sides.size() != 2) continue;
+      const auto [f, k] = edge.sides[0];
+      if (!open_[component_[f]] || !is_cut(f, k)) continue;
+      out.push_back({cost(f, k), e, f, k});
+    }
+    std::sort(out.begin(), out.end(), [](const CutEdge& a, const CutEdge& b) {
+      return std::tie(b.cost, a.edge) < std::tie(a.cost, b.edge);
+    });
+    return out;
+  }
+
+  // The tree edges on the cycle that hinging x–y closes (each as the face below it), or empty when the path is
+  // longer than max_cycle.
+  std::vector<int> cycle(int x, int y) {
+    ++stamp_;
+    std::vector<int> up_x, up_y;
+    for (int a = x; a >= 0 && static_cast<int>(up_x.size()) <= opt_.max_cycle; a = tree_.parent(a)) {
+      mark_[a] = stamp_;
+      up_x.push_back(a);
+    }
+    int lca = -1;
+    for (int a = y; a >= 0 && static_cast<int>(up_y.size()) <= opt_.max_cycle; a = tree_.parent(a)) {
+      if (mark_[a] == stamp_) {
+        lca = a;
+        break;
+      }
+      up_y.push_back(a);
+    }
+    if (lca < 0) return {};
+    std::vector<int> out = up_y;
+    for (int a : up_x) {
+      if (a == lca) break;
+      out.push_back(a);
+    }
+    return out;
+  }
+
+  // Hinges the cut edge c and cuts the cheapest tree edge of its cycle whose side then overlaps nothing.
+  bool try_hinge(const CutEdge& c) {
+    const int y = topo_.neighbor[c.x][c.kx];
+    std::vector<std::pair<double, int>> cuts;
+    for (int a : cycle(c.x, y)) {
+      const int k = tree_.parent_edge(a);
+      if (flat_ && flat_->locked[a][k]) continue;
+      const double ca = cost(a, k);
+      if (ca < c.cost * (1.0 - 1e-9)) cuts.emplace_back(ca, a);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    if (static_cast<int>(cuts.size()) > opt_.cuts_tried) cuts.resize(opt_.cuts_tried);
+    for (const auto& [ca, a] : cuts) {
+      const auto& side = tree_.split(a);
+      auto clear_of_rest = [&](int g, const Corners2& corners) {
+        ++placed_;
+        return index_->count_one(g, corners, [&](int h) { return tree_.in_side(h); }) == 0;
+      };
+      // Cutting x's or y's own link is a move of that face onto the other (UnfoldTree's swaps cut between them).
+      const int mover_edge = a == c.x ? c.kx : a == y ? topo_.neighbor_edge[c.x][c.kx] : -1;
+      const bool clear = mover_edge >= 0 ? tree_.place_split_until(mover_edge, placed_corners_, clear_of_rest)
+                                         : tree_.place_swap_until(c.x, c.kx, placed_corners_, clear_of_rest);
+      if (!clear) continue;
+      if (!rigid(side.faces)) continue;
+      index_->update(side.faces, placed_corners_);
+      if (mover_edge >= 0)
+        tree_.commit_split(mover_edge, placed_corners_);
+      else
+        tree_.commit_swap(c.x, c.kx, placed_corners_);
+      return true;
+    }
+    return false;
+  }
+
+  // Whether the side, at its new corners, still overlaps nothing of itself. It moved rigidly, but re-placed from
+  // another face its corners may differ in the last bits, and faces that touched exactly (a vertex, an edge)
+  // then overlap by a hair.
+  bool rigid(const std::vector<int>& faces) {
+    for (size_t i = 0; i < faces.size(); ++i) scratch_[faces[i]] = placed_corners_[i];
+    const OverlapIndex side(faces, scratch_, component_, cell_);
+    return side.total() == 0;
+  }
+
+  const Mesh& mesh_;
+  const Topology& topo_;
+  const SeamPolishOptions& opt_;
+  std::shared_ptr<const FlatRegions> flat_;
+  UnfoldTree tree_;
+  std::unique_ptr<OverlapIndex> index_;
+  std::vector<int> component_;
+  std::vector<Vec3> normal_;
+  std::vector<char> open_;  // per component: overlap-free with its flat regions whole
+  std::vector<unsigned> mark_;
+  unsigned stamp_ = 0;
+  std::vector<Corners2> placed_corners_;
+  std::vector<Corners2> scratch_;  // per face: a side's new corners (rigid)
+  double cell_ = 1.0;
+  long placed_ = 0, budget_ = 0;
+};
+
+}  // namespace
+
+double seam_cost(double length, const Vec3& n1, const Vec3& n2) {
+  const double c = std::clamp(n1.dot(n2), -1.0, 1.0);  // cos of the bend
+  const double flatness = std::max(0.0, c);            // cos² of the bend, 0 from a right angle on
+  return length * (1.0 + 3.0 * flatness * flatness);
+}
+
+SeamPolishResult polish_seams(const Mesh& mesh, const Topology& topo, Net& net, const SeamPolishOptions& options) {
+  if (mesh.num_faces() == 0) return {};
+  Polisher p(mesh, topo, net, options);
+  return p.run(net);
+}
+
+}  // namespace flowfold

@@ -1,0 +1,127 @@
+// The main job's route with flat faces kept whole and seams polished: the nets it gives, on generated and real models.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "approx/policy.h"
+#include "mesh/generators.h"
+#include "mesh/generators_more.h"
+#include "mesh/validate.h"
+#include "net_asserts.h"
+#include "support/test_models.h"
+#include "unfold/cut_figures.h"
+#include "unfold/net_json.h"
+
+using namespace flowfold;
+using flowfold::test::check_is_net_of_its_shape;
+
+namespace {
+
+// Iteration budgets only, so runs are reproducible whatever the machine's load.
+UnfoldPolicyOptions by_iterations(std::uint64_t seed, long iterations) {
+  UnfoldPolicyOptions o;
+  o.tabu.seed = seed;
+  o.tabu.time_limit = 0;
+  o.tabu.max_iterations = iterations;
+  o.approx_time_limit = 0;
+  o.step_max_iterations = 500;
+  return o;
+}
+
+struct Run {
+  UnfoldOutcome outcome;
+  CutFigures figures;
+};
+
+Run unfold_checked(const Mesh& mesh, const UnfoldPolicyOptions& options) {
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  Run r{unfold_mesh(mesh, topo, options), {}};
+  REQUIRE(r.outcome.overlap_free);
+  check_is_net_of_its_shape(mesh, topo, r.outcome.net);
+  r.figures = cut_figures(mesh, topo, r.outcome.net);
+  return r;
+}
+
+// The outer surface of a 4×3×2 block of voxels with one voxel notched out of a corner: a CAD-like solid of
+// rectangles and L-shapes, each face made of several voxel squares.
+Mesh make_notched_block() {
+  std::vector<char> occ(4 * 3 * 2, 1);
+  occ[(1 * 3 + 2) * 4 + 3] = 0;
+  return make_voxel_surface(4, 3, 2, occ);
+}
+
+}  // namespace
+
+TEST_CASE("flat policy: the cube comes out as six whole squares with 7 glued edges, whatever the seed") {
+  const Mesh cube = make_cube(2.0);
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const Run r = unfold_checked(cube, by_iterations(seed, 20000));
+    CHECK(r.figures.flat_faces == 6);
+    CHECK(r.figures.glued_edges == 7);
+    CHECK(r.figures.flat_cuts == 0);
+    CHECK(r.outcome.flat_faces_cut == 0);
+  }
+}
+
+TEST_CASE("flat policy: the genus-2 slab has no net with its holed top and bottom whole, and the run says so") {
+  // Each hole has four 1×1 walls, but only one fits into the top's 1×1 hole and one into the bottom's: the others
+  // cannot lie anywhere, since the holed faces surround their holes. So some flat face must be cut.
+  const Mesh slab = make_double_torus();
+  const Run r = unfold_checked(slab, by_iterations(1, 20000));
+  CHECK(r.outcome.flat_faces_cut == 1);
+  CHECK(r.figures.flat_cuts > 0);
+  bool said = false;
+  for (const std::string& note : r.outcome.notes) said |= note.find("flat faces") != std::string::npos;
+  CHECK(said);
+}
+
+TEST_CASE("flat policy: seam polishing keeps nets overlap-free, never raises the cut cost, and repeats itself") {
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  meshes.emplace_back("notched block", make_notched_block());
+  meshes.emplace_back("icosphere", make_icosphere(2));
+  meshes.emplace_back("torus", make_torus(2.0, 0.7, 16, 8));
+  for (const auto& [name, mesh] : meshes) {
+    CAPTURE(name);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const Run polished = unfold_checked(mesh, by_iterations(seed, 50000));
+      CHECK(polished.outcome.polish.cost_after <= polished.outcome.polish.cost_before);
+      CHECK(polished.figures.flat_cuts == 0);
+      const Run again = unfold_checked(mesh, by_iterations(seed, 50000));
+      CHECK(net_to_json(mesh, again.outcome.net) == net_to_json(mesh, polished.outcome.net));
+    }
+  }
+}
+
+TEST_CASE("flat policy: OpenSCAD and assimp models keep their flat faces whole, seams polished on real models") {
+  int tried = 0;
+  double before = 0, after = 0;
+  // (model, whether a net keeping every flat face whole is known to exist)
+  const std::vector<std::pair<std::string, bool>> models = {
+      {"openscad-testing-data/root/usr/share/openscad/testdata/scad/3D/features/import.stl", true},
+      {"openscad-testing-data/root/usr/share/openscad/testdata/manual/issue214/cube2.stl", true},
+      {"openscad-testing-data/root/usr/share/openscad/testdata/scad/bugs/issue1580-zero-area-triangle.stl", true},
+      {"assimp-testmodels/root/usr/share/assimp/models/OBJ/box.obj", true},
+      // A building's walls with openings whose reveals cannot fold out of them: some flat faces must be cut.
+      {"assimp-testmodels/root/usr/share/assimp/models/OBJ/regr01.obj", false}};
+  for (const auto& [rel, whole] : models) {
+    const std::string path = test::fetched_model(rel);
+    if (path.empty()) continue;
+    CAPTURE(rel);
+    const Mesh mesh = load_valid_mesh(path);
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      const Run r = unfold_checked(mesh, by_iterations(seed, 50000));
+      if (whole) CHECK(r.figures.flat_cuts == 0);
+      // Flat faces are cut only in pieces the run names.
+      if (r.figures.flat_cuts > 0) CHECK(r.outcome.flat_faces_cut > 0);
+      CHECK(r.outcome.polish.cost_after <= r.outcome.polish.cost_before);
+      before += r.outcome.polish.cost_before;
+      after += r.outcome.polish.cost_after;
+    }
+    ++tried;
+  }
+  if (tried == 0) {
+    MESSAGE("FLOWFOLD_TEST_MODELS not set: real models skipped");
+    return;
+  }
+  CHECK(after < before);  // over the real models together, polishing found cheaper seams
+}
