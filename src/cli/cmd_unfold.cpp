@@ -21,6 +21,7 @@
 #include "mesh/obj_writer.h"
 #include "mesh/topology.h"
 #include "mesh/validate.h"
+#include "unfold/cut_figures.h"
 #include "unfold/net_json.h"
 #include "core/output_paths.h"
 
@@ -138,6 +139,22 @@ std::string written_part(const SheetsWritten& sheets, const std::vector<std::str
   return out;
 }
 
+// The seams as a builder sees them (docs/cli.md): flat faces, glued edges, cuts across flat faces, cut length
+// (in mm on the sheets when there are sheets, else in model units).
+std::string seams_part(const Mesh& mesh, const UnfoldOutcome& r, double mm_per_unit) {
+  const CutFigures seams = cut_figures(mesh, build_topology(mesh.num_vertices(), mesh.faces), r.net);
+  char length[64];
+  if (mm_per_unit > 0)
+    std::snprintf(length, sizeof length, "cut length %.0f mm", seams.cut_length * mm_per_unit);
+  else
+    std::snprintf(length, sizeof length, "cut length %.4g", seams.cut_length);
+  std::string out = plural(seams.flat_faces, "flat face") + ", " + plural(seams.glued_edges, "glued edge") + ", " +
+                    plural(seams.flat_cuts, "flat cut") + ", " + length;
+  if (r.flat_faces_cut > 0)
+    out += " (" + plural(r.flat_faces_cut, "piece") + " with no net keeping its flat faces whole)";
+  return out;
+}
+
 // The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
 // they were made, the worst distance, time, the files written.
 void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r, const FaceBudgetReport& budget,
@@ -166,6 +183,7 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
       parts.push_back(buf);
     }
   }
+  parts.push_back(seams_part(mesh, r, sheets.scale));
   char time[64];
   std::snprintf(time, sizeof time, "%ld iterations, %.2f s", r.iterations, r.seconds);
   parts.push_back(time);

@@ -37,7 +37,8 @@ struct Net {
   /// is a face alone. Tells layout and the figures which cuts run inside a flat face.
   std::vector<int> face_region;
   /// Largest relative change of an edge length from laying a flat face's triangles in one plane (0 for faces
-  /// that are exactly planar; at most 1 - cos of the flatness tolerance). Other edges keep their lengths exactly.
+  /// that are exactly planar; at most 1 - cos of the flatness tolerance); a face hinged on such an edge is
+  /// scaled with it, so this bounds every edge's error.
   double flat_length_error = 0.0;
 
   int num_faces() const { return static_cast<int>(parent.size()); }

@@ -55,10 +55,9 @@ NetCheck check_net(const Mesh& mesh, const Topology& topo, const Net& net, const
       const double l2 = (uv[(k + 1) % 3] - uv[k]).norm();
       const double err = l3 > 0.0 ? std::abs(l2 - l3) / l3 : std::abs(l2);
       c.max_length_error = std::max(c.max_length_error, err);
-      // A flat face's triangles are laid in its plane: their lengths may change by the flattening the net states.
-      const bool in_flat_face = f < static_cast<int>(net.face_region.size()) && net.face_region[f] >= 0;
-      const double tol = in_flat_face ? std::max(options.length_tolerance, net.flat_length_error * (1 + 1e-6) + 1e-12)
-                                      : options.length_tolerance;
+      // A flat face's triangles are laid in its plane, so their lengths may change by the flattening the net states,
+      // and a face hinged on such an edge takes that edge's length with it.
+      const double tol = std::max(options.length_tolerance, net.flat_length_error * (1 + 1e-6) + 1e-12);
       if (!(err <= tol))
         problem(c, per_kind, 3, "face " + std::to_string(f) + " edge " + std::to_string(k) + " has the wrong length");
     }

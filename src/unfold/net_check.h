@@ -26,7 +26,7 @@ struct NetCheck {
 /// Checks: sizes agree; every face in exactly one piece, parents listed before children, the piece root has
 /// parent −1 and every other face's parent is in its piece; each child shares an edge with its parent in 3D
 /// (a dual edge of `topo`) and in 2D (same endpoints within the tolerance); every 2D edge has its 3D length
-/// × scale (faces of a flat face, net.face_region >= 0: within net.flat_length_error); every face of nonzero area is CCW (exact orientation); the brute-force overlap count equals
+/// × scale (within net.flat_length_error when flat faces were flattened); every face of nonzero area is CCW (exact orientation); the brute-force overlap count equals
 /// net.overlaps. Positions are net.positions, faces are mesh.faces.
 NetCheck check_net(const Mesh& mesh, const Topology& topo, const Net& net, const NetCheckOptions& options = {});
 

@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "mesh/topology.h"
+#include "unfold/cut_figures.h"
 
 namespace flowfold {
 
@@ -21,6 +23,13 @@ std::string net_to_json(const Mesh& mesh, const Net& net) {
                           {"step", net.approximation.step},
                           {"steps", net.approximation.steps},
                           {"hausdorff", net.approximation.hausdorff}};
+  if (net.num_faces() == mesh.num_faces()) {
+    const CutFigures seams = cut_figures(mesh, build_topology(mesh.num_vertices(), mesh.faces), net);
+    j["seams"] = {{"faces", seams.faces},           {"flat_faces", seams.flat_faces},
+                  {"glued_edges", seams.glued_edges}, {"flat_cuts", seams.flat_cuts},
+                  {"closed_cuts", seams.closed_cuts}, {"cut_length", seams.cut_length},
+                  {"flat_cut_length", seams.flat_cut_length}};
+  }
   Json pieces = Json::array();
   auto input_id = [&](int f) {
     return f < 0 ? -1 : (f < static_cast<int>(mesh.face_id.size()) ? mesh.face_id[f] : f);
@@ -34,7 +43,9 @@ std::string net_to_json(const Mesh& mesh, const Net& net) {
         xyz.push_back({p.x(), p.y(), p.z()});
         uv.push_back({net.corners[f][k].x(), net.corners[f][k].y()});
       }
-      faces.push_back({{"face", input_id(f)}, {"parent", input_id(net.parent[f])}, {"xyz", xyz}, {"uv", uv}});
+      Json face = {{"face", input_id(f)}, {"parent", input_id(net.parent[f])}, {"xyz", xyz}, {"uv", uv}};
+      if (f < static_cast<int>(net.face_region.size()) && net.face_region[f] >= 0) face["flat_face"] = net.face_region[f];
+      faces.push_back(face);
     }
     pieces.push_back({{"faces", faces}});
   }

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <tuple>
 
+#include "unfold/predicates.h"
+
 #include "unfold/overlap_index.h"
 #include "unfold/unfold_tree.h"
 
@@ -31,7 +33,6 @@ class Polisher {
     cell_ = mean_edge_length(mesh);
     if (!(cell_ > 0.0) || !std::isfinite(cell_)) cell_ = 1.0;
     index_ = std::make_unique<OverlapIndex>(all, tree_.all_corners(), component_, cell_);
-    scratch_.resize(n);
     normal_.resize(n);
     for (int f = 0; f < n; ++f) {
       const Vec3 a = face_area_vector(mesh.positions, mesh.faces[f]);
@@ -177,10 +178,25 @@ class Polisher {
   // Whether the side, at its new corners, still overlaps nothing of itself. It moved rigidly, but re-placed from
   // another face its corners may differ in the last bits, and faces that touched exactly (a vertex, an edge)
   // then overlap by a hair.
-  bool rigid(const std::vector<int>& faces) {
-    for (size_t i = 0; i < faces.size(); ++i) scratch_[faces[i]] = placed_corners_[i];
-    const OverlapIndex side(faces, scratch_, component_, cell_);
-    return side.total() == 0;
+  // Sweep over the side's boxes along x: O(s log s + close pairs), independent of the mesh's size.
+  bool rigid(const std::vector<int>& faces) const {
+    const size_t s = faces.size();
+    std::vector<std::array<double, 4>> box(s);  // x0, x1, y0, y1
+    std::vector<int> order(s);
+    for (size_t i = 0; i < s; ++i) {
+      const Corners2& c = placed_corners_[i];
+      box[i] = {std::min({c[0].x(), c[1].x(), c[2].x()}), std::max({c[0].x(), c[1].x(), c[2].x()}),
+                std::min({c[0].y(), c[1].y(), c[2].y()}), std::max({c[0].y(), c[1].y(), c[2].y()})};
+      order[i] = static_cast<int>(i);
+    }
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return std::tie(box[a][0], a) < std::tie(box[b][0], b); });
+    for (size_t i = 0; i < s; ++i)
+      for (size_t j = i + 1; j < s && box[order[j]][0] <= box[order[i]][1]; ++j) {
+        const int a = order[i], b = order[j];
+        if (box[a][2] > box[b][3] || box[b][2] > box[a][3]) continue;
+        if (triangles_overlap(placed_corners_[a], placed_corners_[b])) return false;
+      }
+    return true;
   }
 
   const Mesh& mesh_;
@@ -195,7 +211,6 @@ class Polisher {
   std::vector<unsigned> mark_;
   unsigned stamp_ = 0;
   std::vector<Corners2> placed_corners_;
-  std::vector<Corners2> scratch_;  // per face: a side's new corners (rigid)
   double cell_ = 1.0;
   long placed_ = 0, budget_ = 0;
 };

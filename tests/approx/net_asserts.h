@@ -12,7 +12,8 @@ inline void check_is_net_of_its_shape(const Mesh& mesh, const Topology& topo, co
   Mesh shape = mesh;
   shape.positions = net.positions;
   const NetCheck check = check_net(shape, topo, net);
-  for (const std::string& p : check.problems) INFO(p);
+  if (!check.ok)
+    for (const std::string& p : check.problems) MESSAGE(p);
   CHECK(check.ok);
   CHECK(check.overlaps == 0);
   CHECK(net.overlaps == 0);

@@ -48,7 +48,9 @@ Summary parse_summary(const std::string& line, const std::string& model) {
   static const std::regex re(
       R"(flowfold: (.*): (\d+) faces, (\d+) pieces?, (\d+) overlaps? left, route (\S+))"
       R"(( \(approximation: step \d+ of \d+, Hausdorff ([0-9.e+-]+) of the diagonal\))?)"
-      R"(; Tabu's (\d+) pieces?: ([^;]*)(; worst piece Hausdorff [0-9.e+-]+ of its diagonal)?; \d+ iterations, [0-9.]+ s(; .*)?)");
+      R"(; Tabu's (\d+) pieces?: ([^;]*)(; worst piece Hausdorff [0-9.e+-]+ of its diagonal)?)"
+      R"(; \d+ flat faces?, \d+ glued edges?, \d+ flat cuts?, cut length [0-9.e+-]+( mm)?( \(\d+ pieces? with no net keeping its flat faces whole\))?)"
+      R"(; \d+ iterations, [0-9.]+ s(; .*)?)");
   std::smatch m;
   Summary s;
   REQUIRE_MESSAGE(std::regex_match(line, m, re), line);
