@@ -18,15 +18,21 @@ double longest_edge(const Mesh& mesh, int f) {
 
 // Whether face f lies within `angle` of the plane (normal, origin): its normal within the angle of the plane's.
 // A near-degenerate sliver (altitude below 1/1000 of its longest edge), whose normal float rounding can turn any
-// way, is tested by distance instead: every corner within sin(angle) × its longest edge of the plane.
+// way, is tested by distance instead: every corner within sin(angle) × its longest edge of the plane, and no edge
+// shortened by more than 1 − cos(angle) when projected onto it (so a sliver standing across the plane, the riser
+// of a tiny step, stays out). Either way projecting f onto the plane changes no length by more than that.
 bool face_in_plane(const Mesh& mesh, int f, const Vec3& normal, const Vec3& origin, double cos_angle) {
   const Vec3 n = face_area_vector(mesh.positions, mesh.faces[f]);
   const double l = longest_edge(mesh, f);
   const double twice_area = n.norm();
   if (twice_area > 1e-3 * l * l) return n.dot(normal) >= cos_angle * twice_area;
   const double tol = std::sqrt(std::max(0.0, 1.0 - cos_angle * cos_angle)) * l;
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 3; ++k) {
     if (!(std::abs(normal.dot(mesh.corner(f, k) - origin)) <= tol)) return false;
+    const Vec3 e = mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k);
+    const double len = e.norm(), across = normal.dot(e);
+    if (len > 0.0 && !(std::sqrt(std::max(0.0, len * len - across * across)) >= cos_angle * len)) return false;
+  }
   return true;
 }
 
