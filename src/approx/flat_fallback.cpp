@@ -55,6 +55,8 @@ int free_flat_faces_where_needed(const Mesh& mesh, const TabuOptions& tabu, cons
       o.multilevel_min_faces = 0;
       o.start_parent = tree;
       o.flat = stage == 1 ? std::make_shared<const FlatRegions>(without_regions(flat, in_overlaps)) : nullptr;
+      // With flat faces still locked, give up as soon as the locked run would (policy.cpp): stage 2 is quick.
+      if (stage == 1 && o.stall_factor > 0) o.stall_factor = std::max<long>(1, o.stall_factor / 5);
       if (tabu.time_limit > 0) {
         const double left = tabu.time_limit - seconds_since(t0);
         const double stages_left = 2.0 * double(failing.size() - i) - (stage - 1);

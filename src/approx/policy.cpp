@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "approx/approximate.h"
 #include "approx/flat_fallback.h"
@@ -177,6 +178,18 @@ UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, c
   return out;
 }
 
+// Largest relative difference between a 2D edge of `net` and its 3D length (the net of `mesh` itself).
+double max_length_error(const Mesh& mesh, const Net& net) {
+  double worst = 0.0;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const double l3 = (net.positions[mesh.faces[f][(k + 1) % 3]] - net.positions[mesh.faces[f][k]]).norm();
+      const double l2 = (net.corners[f][(k + 1) % 3] - net.corners[f][k]).norm();
+      if (l3 > 0.0) worst = std::max(worst, std::abs(l2 - l3) / l3);
+    }
+  return worst;
+}
+
 }  // namespace
 
 const std::vector<std::string>& unfold_methods() {
@@ -200,19 +213,20 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
 
   TabuOptions tabu = options.tabu;
   if (options.progress) tabu.progress = options.progress;
-  std::shared_ptr<const FlatRegions> flat;
-  if (options.keep_flat_faces) {
-    auto found = std::make_shared<FlatRegions>(find_flat_regions(mesh, topo, options.flat));
-    if (!found->empty()) flat = std::move(found);
-  }
+  // The flat faces are found either way (the seam figures count cuts across them); Tabu keeps them whole on request.
+  std::shared_ptr<const FlatRegions> found = std::make_shared<FlatRegions>(find_flat_regions(mesh, topo, options.flat));
+  std::shared_ptr<const FlatRegions> flat = options.keep_flat_faces && !found->empty() ? found : nullptr;
   tabu.flat = flat;
-  // With flat faces kept whole, a third of the budget: the rest goes to freeing them where that is the only way.
-  if (flat && tabu.time_limit > 0) tabu.time_limit = options.tabu.time_limit / 3;
+  // With flat faces kept whole, a quarter of the budget: the rest goes to freeing them where that is the only way;
+  // and it gives up sooner when stuck (a fifth of the stall rule's iterations): where flat faces must be cut
+  // (window reveals that cannot fold out of their wall) the locked run stalls, and the fallback solves it in seconds.
+  if (flat && tabu.time_limit > 0) tabu.time_limit = options.tabu.time_limit / 4;
+  if (flat && tabu.stall_factor > 0) tabu.stall_factor = std::max<long>(1, tabu.stall_factor / 5);
   TabuResult tabu_result = tabu_unfold(mesh, topo, tabu);
   std::vector<int> piece_overlaps = std::move(tabu_result.piece_overlaps);
   out = from_tabu(std::move(tabu_result));
+  out.net.face_region = found->region;
   if (flat) {
-    out.net.face_region = flat->region;
     out.net.flat_length_error = flat->max_length_error;
     if (!out.overlap_free) {
       TabuOptions fallback = options.tabu;
@@ -227,6 +241,9 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
     polish.flat = flat;
     out.polish = polish_seams(mesh, topo, out.net, polish);
   }
+  // The net states how far its lengths are from the model's: flattening a flat face changes its own edges by at
+  // most max_length_error, but a sliver entered across a flattened edge can take more on its short side.
+  if (flat) out.net.flat_length_error = std::max(flat->max_length_error, max_length_error(mesh, out.net));
   for (std::size_t k = 0; k < out.net.pieces.size(); ++k) {
     PieceOutcome p;
     p.faces = static_cast<int>(out.net.pieces[k].faces.size());

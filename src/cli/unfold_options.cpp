@@ -30,6 +30,9 @@ void add_unfold_options(CLI::App* cmd, UnfoldCliOptions& o) {
   cmd->add_option("--flat-faces", o.flat_faces,
                   "keep: no cut inside a flat face of the model unless no net allows it; cut: every triangle free")
       ->capture_default_str();
+  cmd->add_option("--flat-tolerance", o.flat_tolerance,
+                  "Degrees: triangles within this angle of one plane form one flat face")
+      ->capture_default_str();
   cmd->add_flag("!--no-polish", o.polish_seams, "Skip seam polishing (moving cuts onto sharp edges after Tabu)");
 }
 
@@ -63,6 +66,9 @@ UnfoldPolicyOptions to_policy_options(const UnfoldCliOptions& o) {
   if (o.flat_faces != "keep" && o.flat_faces != "cut")
     throw UsageError("unknown --flat-faces '" + o.flat_faces + "' (keep, cut)");
   p.keep_flat_faces = o.flat_faces == "keep";
+  if (!std::isfinite(o.flat_tolerance) || o.flat_tolerance < 0 || o.flat_tolerance > 10)
+    throw UsageError("--flat-tolerance must be between 0 and 10 degrees");
+  p.flat.angle_deg = o.flat_tolerance;
   p.polish_seams = o.polish_seams;
   p.exact = o.exact;
   p.tabu.seed = o.seed;

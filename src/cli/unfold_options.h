@@ -20,6 +20,7 @@ struct UnfoldCliOptions {
   long step_max_iterations = 0;    ///< Tabu iterations per reverse flow step; 0 = none
   std::string start = "greedy";    ///< greedy | steepest | bfs
   std::string flat_faces = "keep"; ///< keep (flat faces stay whole where a net allows) | cut (every triangle free)
+  double flat_tolerance = FlatRegionOptions{}.angle_deg;  ///< degrees: how flat a flat face is
   bool polish_seams = true;        ///< move seams onto sharp edges after Tabu (--no-polish turns it off)
 };
 

@@ -19,9 +19,10 @@ namespace flowfold {
 struct FlatRegionOptions {
   /// Every triangle of a region lies within this angle of the region's plane (degrees): its normal is within the
   /// angle of the plane's (a near-degenerate sliver: its corners within sin(angle) × its longest edge of the
-  /// plane). 1° keeps the bends inside a region (at most 2°) below the 3° under which layout draws no fold, and
-  /// is far above the noise of float32 CAD exports.
-  double angle_deg = 1.0;
+  /// plane). 0.5° is far above the noise of float32 CAD exports, keeps the bends inside a region (at most 1°)
+  /// well below the 3° under which layout draws no fold, and leaves scans nearly free: at 1° the bunny's 3 674
+  /// triangles held 311 accidental "flat faces" of two triangles, and Tabu needed 12× the iterations.
+  double angle_deg = 0.5;
   /// An input polygon (OBJ/PLY/OFF face of more than three corners) whose triangles all lie within this angle
   /// of its own plane enters a region whole, even where a single triangle of it would not pass.
   double polygon_angle_deg = 1.5;
