@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "support/cli_support.h"
+#include "support/svg_scan.h"
 #include "support/test_models.h"
 
 namespace {
@@ -70,9 +71,13 @@ double median(std::vector<double> v) {
 /// print profile is #E0E0E0, drawn as one filled path.
 int svg_tab_count(const std::string& svg) {
   int tabs = 0;
-  const std::regex path("<path[^>]*fill:rgb\\(87\\.843137%,87\\.843137%,87\\.843137%\\)[^>]*d=\"([^\"]*)\"");
-  for (std::sregex_iterator it(svg.begin(), svg.end(), path), end; it != end; ++it)
-    tabs += static_cast<int>(std::count((*it)[1].first, (*it)[1].second, 'Z'));
+  for (const flowfold::test::SvgTag& tag : flowfold::test::svg_tags(svg)) {
+    if (tag.name != "path" || tag.closing) continue;
+    if (tag.attrs.find("fill:rgb(87.843137%,87.843137%,87.843137%)") == std::string::npos)
+      continue;
+    const std::string d = flowfold::test::svg_attr(tag.attrs, "d");
+    tabs += static_cast<int>(std::count(d.begin(), d.end(), 'Z'));
+  }
   return tabs;
 }
 

@@ -9,6 +9,7 @@
 #include "render/registration.h"
 #include "core/error.h"
 #include "render/cutter_test_util.h"
+#include "support/svg_scan.h"
 
 using namespace flowfold;
 using namespace flowfold::testing;
@@ -62,17 +63,11 @@ struct SvgPath {
 std::vector<SvgPath> svg_paths(const std::string& svg, std::set<std::string>& elements) {
   std::vector<SvgPath> out;
   std::string group;
-  const std::regex tag(R"(<(/?)([A-Za-z_:][-A-Za-z0-9_:.]*)([^>]*)>)");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), tag); it != std::sregex_iterator(); ++it) {
-    const std::string close = (*it)[1], name = (*it)[2], attrs = (*it)[3];
-    if (close.empty()) elements.insert(name);
-    auto attr = [&](const std::string& key) {
-      std::smatch m;
-      const std::regex re("\\b" + key + "=\"([^\"]*)\"");
-      return std::regex_search(attrs, m, re) ? m[1].str() : std::string();
-    };
-    if (name == "g") group = close.empty() ? attr("id") : "";
-    if (name == "path" && close.empty()) out.push_back({attr("style"), attr("d"), group});
+  for (const flowfold::test::SvgTag& tag : flowfold::test::svg_tags(svg)) {
+    if (!tag.closing) elements.insert(tag.name);
+    if (tag.name == "g") group = tag.closing ? "" : flowfold::test::svg_attr(tag.attrs, "id");
+    if (tag.name == "path" && !tag.closing)
+      out.push_back({flowfold::test::svg_attr(tag.attrs, "style"), flowfold::test::svg_attr(tag.attrs, "d"), group});
   }
   return out;
 }
