@@ -125,14 +125,17 @@ std::string plural(long n, const std::string& word) { return std::to_string(n) +
 std::string written_part(const SheetsWritten& sheets, const std::vector<std::string>& others) {
   std::string out;
   auto add = [&](const std::string& s) { out += (out.empty() ? "wrote " : ", ") + s; };
+  // "4 pages, the last the assembly guide": a builder knows which page to print for reading.
+  std::string pages = plural(sheets.pages, "page");
+  if (sheets.guide_pages == 1) pages += sheets.pages == 1 ? ", the assembly guide" : ", the last the assembly guide";
+  else if (sheets.guide_pages > 1) pages += ", the last " + std::to_string(sheets.guide_pages) + " the assembly guide";
   if (sheets.files.size() == 1) {
-    add(sheets.files[0] + " (" + plural(sheets.pages, "page") + ")");
+    add(sheets.files[0] + " (" + pages + ")");
   } else if (!sheets.files.empty()) {
     // One file per page (SVG, PNG), then any companion file (the print-and-cut SVG).
     const size_t per_page = std::min(sheets.files.size(), static_cast<size_t>(sheets.pages));
-    add(per_page > 1 ? sheets.files[0] + " ... " + sheets.files[per_page - 1] + " (" + plural(sheets.pages, "page") +
-                           ", one file each)"
-                     : sheets.files[0] + " (" + plural(sheets.pages, "page") + ")");
+    add(per_page > 1 ? sheets.files[0] + " ... " + sheets.files[per_page - 1] + " (" + pages + ", one file each)"
+                     : sheets.files[0] + " (" + pages + ")");
     for (size_t i = per_page; i < sheets.files.size(); ++i) add(sheets.files[i]);
   }
   for (const std::string& f : others) add(f);

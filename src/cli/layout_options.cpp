@@ -66,6 +66,11 @@ void add_layout_options(CLI::App* cmd, LayoutCliOptions& o) {
   // PNG writes every page now; the flag that asked for it is still accepted so scripts keep working.
   cmd->add_flag("--png-pages", o.png_pages, "PNG: every page (OUT-1.png, ...); the default, kept for old scripts")
       ->group(g);
+  cmd->add_option("--guide", o.guide,
+                  "Assembly guide after the sheets: page (the model in four views, pieces in colour, who joins "
+                  "whom), pieces (also a card per piece) or none (default: page for .pdf/.svg/.png with a print profile)")
+      ->group(g)
+      ->check(CLI::IsMember({"none", "page", "pieces"}));
   cmd->add_option("--title", o.title, "Model name in the title block (default: the input file name)")->group(g);
 }
 
@@ -172,6 +177,18 @@ SheetPlan plan_sheets(const LayoutCliOptions& o, const std::string& out_path) {
     check_output_path(out_path);
     plan.format = sheet_format(out_path, plan.profile);
   }
+  // The guide is a page to read: it comes with printed sheets of a print profile (a cutter profile's prints
+  // go to the cutter's software, page by page), never with a file a machine cuts.
+  if (o.guide.empty()) {
+    const bool print_profile = !plan.profile.cutter.plain_svg;
+    plan.guide = plan.format == SheetFormat::Print && !out_path.empty() && print_profile ? GuideMode::Page
+                                                                                          : GuideMode::None;
+  } else {
+    plan.guide = parse_guide_mode(o.guide);
+    if (plan.guide != GuideMode::None && plan.format != SheetFormat::Print)
+      throw UsageError("--guide " + o.guide + " needs a printed output (.pdf, .svg drawing or .png), not " +
+                       out_path + ": cutter files have no pages to read");
+  }
   return plan;
 }
 
@@ -184,6 +201,8 @@ Sheets lay_out_sheets(const Mesh& mesh, const Net& net, const SheetPlan& plan, c
   lo.notes = notes;
   lo.approximation_deviation = approximation_deviation;
   Sheets sheets = layout_sheets(mesh, net, lo);
+  const int guide_pages = guide_page_count(sheets, plan.guide);
+  if (guide_pages > 0) renumber_pages(sheets, static_cast<int>(sheets.pages.size()) + guide_pages);
   if (plan.profile.cutter.marks == "silhouette")
     for (const Page& page : sheets.pages)
       if (!keeps_clear(page, silhouette_type1_marks(page.width, page.height)))
@@ -212,6 +231,14 @@ SheetsWritten write_laid_out_sheets(const Sheets& sheets, const Mesh& mesh, cons
     written.files = write_cutter_svg(sheets, out_path, co).files;
   } else {
     RenderOptions ro;
+    AssemblyGuide guide;
+    if (plan.guide != GuideMode::None) {
+      guide = build_guide(mesh, sheets, plan.guide, written.pages + 1,
+                          written.pages + guide_page_count(sheets, plan.guide));
+      ro.guide = &guide;
+      written.guide_pages = static_cast<int>(guide.pages.size());
+      written.pages += written.guide_pages;
+    }
     ro.dpi = o.dpi;
     ro.png_all_pages = true;
     ro.mesh = &mesh;

@@ -7,6 +7,7 @@
 
 #include "layout/layout.h"
 #include "mesh/mesh.h"
+#include "render/guide.h"
 #include "render/profile.h"
 #include "unfold/net.h"
 
@@ -30,6 +31,7 @@ struct LayoutCliOptions {
   double dpi = 150;
   bool png_pages = false;    ///< --png-pages, accepted and without effect: PNG writes every page
   std::string title;         ///< empty = the model file's name without folder and extension
+  std::string guide;         ///< none|page|pieces; empty = page for a print (.pdf, .svg, .png), none for cutter files
   bool quiet = false;        ///< no warnings on stderr
 };
 
@@ -45,6 +47,7 @@ struct SheetPlan {
   Profile profile;
   LayoutOptions layout;    ///< everything but the title (which comes from the mesh)
   SheetFormat format = SheetFormat::Print;
+  GuideMode guide = GuideMode::None;  ///< the assembly guide's pages after the sheets (render/guide.h)
   std::string out_path;    ///< empty: no sheets are written (the options are still checked)
 };
 
@@ -57,12 +60,13 @@ SheetPlan plan_sheets(const LayoutCliOptions& o, const std::string& out_path);
 /// What was written: every file with its pages, and the figures of the layout.
 struct SheetsWritten {
   std::vector<std::string> files;  ///< in page order (several for SVG and PNG with several pages)
-  int pages = 0;
+  int pages = 0;                   ///< every page, the guide's included
+  int guide_pages = 0;             ///< of them, the assembly guide's (the last ones)
   int pieces = 0;
   double scale = 0;                ///< mm on paper per model unit
 };
 
-/// Lays out `net` by `plan` and writes it to `plan.out_path` in its format (.pdf, .svg, .png; .dxf and .plt
+/// Lays out `net` by `plan` (page numbers count the guide's pages) and writes it to `plan.out_path` in its format (.pdf, .svg, .png; .dxf and .plt
 /// for cutters, and .svg as the plain cutter SVG with a cutter profile; see docs/cutters.md). A profile with
 /// `cut_file` also writes OUT-cut.svg beside a print. Faces show the model's textures or colours. Warnings
 /// (dropped tabs, tiling, shrinking) go to stderr unless `o.quiet`. `notes` are more title block lines;

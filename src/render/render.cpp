@@ -19,6 +19,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/file_extension.h"
+#include "render/guide_draw.h"
 #include "render/registration.h"
 #include "render/texture.h"
 
@@ -173,8 +174,18 @@ bool glued_face_corners(const Mesh& mesh, const Tab& t, std::array<Vec2, 3>& out
   return true;
 }
 
+// The guide colour of each piece name (empty without a guide).
+using NameTags = std::unordered_map<std::string, Rgba>;
+
+NameTags name_tags(const AssemblyGuide* guide) {
+  NameTags tags;
+  if (guide)
+    for (const GuidePiece& p : guide->pieces) tags.emplace(p.name, p.color);
+  return tags;
+}
+
 void draw_page(cairo_t* cr, const Page& page, const Profile& prof, TextCache& text, const TexturePainter* painter,
-               bool tab_texture) {
+               bool tab_texture, const NameTags& tags) {
   cairo_save(cr);
   cairo_rectangle(cr, page.printable.x0, page.printable.y0, page.printable.width(), page.printable.height());
   cairo_clip(cr);
@@ -209,6 +220,10 @@ void draw_page(cairo_t* cr, const Page& page, const Profile& prof, TextCache& te
       if (painter->paints(t.glued_to) && glued_face_corners(painter->mesh(), t, corners))
         painter->paint_polygon(cr, t.glued_to, corners, t.polygon);
   }
+  // Under the lines, so no fold or cut is hidden by a tag.
+  for (const Label& l : page.labels)
+    if (l.kind == LabelKind::Piece)
+      if (const auto it = tags.find(l.text); it != tags.end()) draw_name_tag(cr, l, it->second);
   std::vector<const Segment*> mountain, valley, tab_fold, cuts;
   for (const FoldLine& f : page.folds)
     (f.kind == FoldKind::Mountain ? mountain : f.kind == FoldKind::Valley ? valley : tab_fold).push_back(&f.line);
@@ -278,14 +293,24 @@ void render_pdf(const Sheets& sheets, const Profile& prof, const std::string& pa
     cairo_t* cr = cairo_create(surface);
     {
       TextCache text(cr, prof.font);
+      const NameTags tags = name_tags(opt.guide);
       for (const Page& page : sheets.pages) {
         cairo_pdf_surface_set_size(surface, page.width * kPointsPerMm, page.height * kPointsPerMm);
         cairo_save(cr);
         cairo_scale(cr, kPointsPerMm, kPointsPerMm);
-        draw_page(cr, page, prof, text, painter, opt.tab_texture);
+        draw_page(cr, page, prof, text, painter, opt.tab_texture, tags);
         cairo_restore(cr);
         cairo_show_page(cr);
       }
+      if (opt.guide)
+        for (const GuidePage& page : opt.guide->pages) {
+          cairo_pdf_surface_set_size(surface, opt.guide->width * kPointsPerMm, opt.guide->height * kPointsPerMm);
+          cairo_save(cr);
+          cairo_scale(cr, kPointsPerMm, kPointsPerMm);
+          draw_guide_page(cr, *opt.guide, page, prof);
+          cairo_restore(cr);
+          cairo_show_page(cr);
+        }
     }
     const cairo_status_t status = cairo_status(cr);
     cairo_destroy(cr);
@@ -295,8 +320,27 @@ void render_pdf(const Sheets& sheets, const Profile& prof, const std::string& pa
   });
 }
 
-void render_svg_page(const Page& page, const Profile& prof, const std::string& path, const std::string& tmp,
-                     const TexturePainter* painter, bool tab_texture) {
+// What one page file shows: its size in mm and how it is drawn (a sheet or a guide page), in mm.
+struct PageDrawing {
+  double width = 0, height = 0;
+  std::function<void(cairo_t*, TextCache&)> draw;
+};
+
+PageDrawing page_drawing(const Sheets& sheets, int i, const Profile& prof, const RenderOptions& opt,
+                         const TexturePainter* painter, const NameTags& tags) {
+  const int n = static_cast<int>(sheets.pages.size());
+  if (i < n) {
+    const Page& page = sheets.pages[i];
+    return {page.width, page.height, [&page, &prof, &opt, painter, &tags](cairo_t* cr, TextCache& text) {
+              draw_page(cr, page, prof, text, painter, opt.tab_texture, tags);
+            }};
+  }
+  const AssemblyGuide& g = *opt.guide;
+  const GuidePage& page = g.pages[i - n];
+  return {g.width, g.height, [&g, &page, &prof](cairo_t* cr, TextCache&) { draw_guide_page(cr, g, page, prof); }};
+}
+
+void render_svg_page(const PageDrawing& page, const Profile& prof, const std::string& path, const std::string& tmp) {
   // With the document unit set to mm, Cairo writes width="210mm" and a viewBox in the same numbers, so
   // user units are millimetres.
   cairo_surface_t* surface = cairo_svg_surface_create(tmp.c_str(), page.width, page.height);
@@ -307,7 +351,7 @@ void render_svg_page(const Page& page, const Profile& prof, const std::string& p
   cairo_t* cr = cairo_create(surface);
   {
     TextCache text(cr, prof.font);
-    draw_page(cr, page, prof, text, painter, tab_texture);
+    page.draw(cr, text);
   }
   const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
@@ -316,8 +360,8 @@ void render_svg_page(const Page& page, const Profile& prof, const std::string& p
   check_status(cairo_surface_status(surface), path);
 }
 
-void render_png_page(const Page& page, const Profile& prof, const std::string& path, const std::string& tmp,
-                     double dpi, const TexturePainter* painter, bool tab_texture) {
+void render_png_page(const PageDrawing& page, const Profile& prof, const std::string& path, const std::string& tmp,
+                     double dpi) {
   const double px_per_mm = dpi / 25.4;
   const int w = std::max(1, static_cast<int>(std::lround(page.width * px_per_mm)));
   const int h = std::max(1, static_cast<int>(std::lround(page.height * px_per_mm)));
@@ -333,7 +377,7 @@ void render_png_page(const Page& page, const Profile& prof, const std::string& p
   {
     cairo_scale(cr, px_per_mm, px_per_mm);
     TextCache text(cr, prof.font);
-    draw_page(cr, page, prof, text, painter, tab_texture);
+    page.draw(cr, text);
   }
   const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
@@ -420,23 +464,26 @@ RenderResult render_sheets(const Sheets& sheets, const Profile& profile, const s
     if (!textures->any()) textures.reset();
   }
   const TexturePainter* painter = textures.get();
+  const NameTags tags = name_tags(options.guide);
+  const int guide_pages = options.guide ? static_cast<int>(options.guide->pages.size()) : 0;
+  const int pages = static_cast<int>(sheets.pages.size()) + guide_pages;
   switch (format) {
     case OutputFormat::Pdf:
       render_pdf(sheets, profile, path, options, painter);
       result.files.push_back(path);
       break;
     case OutputFormat::Svg: {
-      const auto names = page_file_names(path, static_cast<int>(sheets.pages.size()));
-      result.files = write_page_files(path, static_cast<int>(names.size()), [&](int i, const std::string& tmp) {
-        render_svg_page(sheets.pages[i], profile, names[i], tmp, painter, options.tab_texture);
+      const auto names = page_file_names(path, pages);
+      result.files = write_page_files(path, pages, [&](int i, const std::string& tmp) {
+        render_svg_page(page_drawing(sheets, i, profile, options, painter, tags), profile, names[i], tmp);
       });
       break;
     }
     case OutputFormat::Png: {
-      const int n = options.png_all_pages ? static_cast<int>(sheets.pages.size()) : 1;
+      const int n = options.png_all_pages ? pages : 1;
       const auto names = page_file_names(path, n);
       result.files = write_page_files(path, n, [&](int i, const std::string& tmp) {
-        render_png_page(sheets.pages[i], profile, names[i], tmp, options.dpi, painter, options.tab_texture);
+        render_png_page(page_drawing(sheets, i, profile, options, painter, tags), profile, names[i], tmp, options.dpi);
       });
       break;
     }

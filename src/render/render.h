@@ -9,6 +9,7 @@
 
 #include "layout/sheets.h"
 #include "mesh/mesh.h"
+#include "render/guide.h"
 #include "render/profile.h"
 
 namespace flowfold {
@@ -26,6 +27,9 @@ struct RenderOptions {
   /// (render/texture.h; pages say which mesh face each triangle is, Page::face_mesh).
   const Mesh* mesh = nullptr;
   bool tab_texture = false;  ///< with `mesh`: tabs show the texture of the face they are glued under
+  /// When set: its pages follow the sheets' (in the PDF, as more SVG/PNG files), and each piece name on the
+  /// sheets sits on a tag of the piece's guide colour, so a builder matches sheet and guide.
+  const AssemblyGuide* guide = nullptr;
 };
 
 struct RenderResult {

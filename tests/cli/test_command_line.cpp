@@ -53,8 +53,9 @@ TEST_CASE("options before the model: flowfold -o x.pdf MODEL is the main job") {
   INFO(r.out);
   CHECK(r.code == 0);
   CHECK(fs::exists(dir / "x.pdf"));
-  // The summary names the file written and its pages.
-  CHECK(std::regex_search(r.out, std::regex("wrote " + (dir / "x.pdf").string() + R"( \(\d+ pages?\))")));
+  // The summary names the file written and its pages, the assembly guide's last.
+  CHECK(std::regex_search(r.out, std::regex("wrote " + (dir / "x.pdf").string() +
+                                            R"( \(\d+ pages, the last the assembly guide\))")));
   const auto q = run_flowfold("-q unfold -o " + (dir / "y.pdf").string() + " " + example("cube.obj"));
   CHECK(q.code == 0);
   CHECK(q.out.empty());
@@ -153,7 +154,7 @@ TEST_CASE("PNG with several pages writes every page, and the summary names them"
   INFO(r.out);
   REQUIRE(r.code == 0);
   std::smatch m;
-  REQUIRE(std::regex_search(r.out, m, std::regex(R"(\((\d+) pages, one file each\))")));
+  REQUIRE(std::regex_search(r.out, m, std::regex(R"(\((\d+) pages, the last the assembly guide, one file each\))")));
   const int pages = std::stoi(m[1]);
   CHECK(pages > 1);
   int files = 0;

@@ -258,7 +258,8 @@ TEST_CASE("stale pages of an earlier run are removed only when they are ours; a 
   for (int k = 1; k <= 5; ++k) std::ofstream(dir / ("s-" + std::to_string(k) + ".svg")) << "<?xml version=\"1.0\"?><svg/>";
   std::ofstream(dir / "s-3.svg") << "my notes, not an SVG";
   std::ofstream(dir / "s-7.svg") << "<?xml version=\"1.0\"?><svg/>";
-  const Run r = run_limited({d + "/in.obj", "-o", d + "/s.svg"}, 0, 120, dir / "stderr.txt");
+  // One page: the sheet alone, without the assembly guide's page.
+  const Run r = run_limited({d + "/in.obj", "-o", d + "/s.svg", "--guide", "none"}, 0, 120, dir / "stderr.txt");
   REQUIRE_MESSAGE(r.code == 0, r.err);
   CHECK(fs::exists(dir / "s.svg"));
   CHECK_FALSE(fs::exists(dir / "s-1.svg"));

@@ -44,11 +44,12 @@ TEST_CASE("--oversize split: parts on whole pages, no tiles; tile needs tiles, s
   }
   const int split_pages = pdf_pages(dir / "split.pdf");
   CHECK(split_pages > 1);
-  CHECK(pdf_pages(dir / "shrink.pdf") <= 2);
+  CHECK(pdf_pages(dir / "shrink.pdf") <= 3);  // two sheets at most and the assembly guide
   CHECK(pdf_pages(dir / "tile.pdf") > 1);
   // Page numbers of split parts carry no tiling instructions.
   const auto text = run_command("pdftotext " + (dir / "split.pdf").string() + " -");
-  CHECK(text.out.find("join") == std::string::npos);
+  CHECK(text.out.find("join to the right") == std::string::npos);
+  CHECK(text.out.find("join below") == std::string::npos);
   CHECK(text.out.find("page " + std::to_string(split_pages) + " of " + std::to_string(split_pages)) != std::string::npos);
   // Same bytes for the same seed.
   REQUIRE(run_flowfold(args + " -q --oversize split -o " + (dir / "again.pdf").string()).code == 0);

@@ -100,7 +100,8 @@ TEST_CASE("texture CLI: a truncated JPEG texture is one warning line naming the 
   const CommandResult r = run_flowfold(quoted(dir / "tile.obj") + " -o " + quoted(dir / "tile.png"));
   CAPTURE(r.out);
   CHECK(r.code == 0);
-  CHECK(std::filesystem::exists(dir / "tile.png"));
+  CHECK(std::filesystem::exists(dir / "tile-1.png"));  // the sheet; tile-2.png is the assembly guide
+  CHECK(std::filesystem::exists(dir / "tile-2.png"));
   int texture_lines = 0;
   for (const std::string& l : lines_of(r.out))
     if (l.find("skin.jpg") != std::string::npos) {
