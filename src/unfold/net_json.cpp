@@ -18,6 +18,7 @@ std::string net_to_json(const Mesh& mesh, const Net& net) {
   j["approximated"] = net.approximated;
   j["scale"] = net.scale;
   j["overlaps"] = net.overlaps;
+  j["flat_length_error"] = net.flat_length_error;
   if (net.approximated)
     j["approximation"] = {{"flow", net.approximation.flow},
                           {"step", net.approximation.step},
@@ -50,6 +51,15 @@ std::string net_to_json(const Mesh& mesh, const Net& net) {
     pieces.push_back({{"faces", faces}});
   }
   j["pieces"] = pieces;
+  // The model itself (its own positions, not an approximation's), so `flowfold layout` can lay the net out
+  // again without the model file: vertices, faces by vertex index, and each face's input id.
+  Json vertices = Json::array(), faces = Json::array(), ids = Json::array();
+  for (const Vec3& p : mesh.positions) vertices.push_back({p.x(), p.y(), p.z()});
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    faces.push_back({mesh.faces[f][0], mesh.faces[f][1], mesh.faces[f][2]});
+    ids.push_back(input_id(f));
+  }
+  j["mesh"] = {{"vertices", vertices}, {"faces", faces}, {"face_ids", ids}};
   // One line per face keeps big nets readable and diffable; dump() prints doubles so they read back exactly.
   std::string out = "{\n";
   bool first = true;
@@ -57,6 +67,22 @@ std::string net_to_json(const Mesh& mesh, const Net& net) {
     if (!first) out += ",\n";
     first = false;
     out += " " + Json(it.key()).dump() + ": ";
+    if (it.key() == "mesh") {
+      out += "{";
+      bool first_key = true;
+      for (auto m = it.value().begin(); m != it.value().end(); ++m) {
+        out += std::string(first_key ? "\n" : ",\n") + "  " + Json(m.key()).dump() + ": [";
+        first_key = false;
+        if (m.key() == "face_ids") {  // plain numbers: one line
+          out += m.value().dump().substr(1);
+          continue;
+        }
+        for (size_t i = 0; i < m.value().size(); ++i) out += (i ? ",\n   " : "\n   ") + m.value()[i].dump();
+        out += "\n  ]";
+      }
+      out += "\n }";
+      continue;
+    }
     if (it.key() != "pieces") {
       out += it.value().dump();
       continue;
