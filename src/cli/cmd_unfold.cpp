@@ -207,6 +207,11 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
       parts.push_back(buf);
     }
   }
+  if (sheets.pen_up_mm >= 0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "pen-up travel %.2f m", sheets.pen_up_mm / 1000);
+    parts.push_back(buf);
+  }
   if (!written.empty()) parts.push_back(written);
   std::string line = "flowfold: " + path + ": ";
   for (size_t i = 0; i < parts.size(); ++i) line += (i ? "; " : "") + parts[i];

@@ -222,13 +222,26 @@ SheetsWritten write_laid_out_sheets(const Sheets& sheets, const Mesh& mesh, cons
   written.scale = sheets.scale;
   CutterOptions co;
   co.perforation = profile.cutter.perforation;
+  auto action = [](const std::string& a) {
+    return a == "skip" ? FoldAction::Skip : a == "perforate" ? FoldAction::Perforate : FoldAction::Score;
+  };
+  co.mountain = action(profile.cutter.mountain);
+  co.valley = action(profile.cutter.valley);
+  co.tab = action(profile.cutter.tab_fold);
+  co.group_tools = profile.cutter.group_tools;
   co.engrave_labels = profile.cutter.engrave;
   if (plan.format == SheetFormat::Dxf) {
-    written.files = write_dxf(sheets, out_path, DxfOptions{co, profile.font}).files;
+    const RenderResult r = write_dxf(sheets, out_path, DxfOptions{co, profile.font});
+    written.files = r.files;
+    written.pen_up_mm = r.pen_up_mm;
   } else if (plan.format == SheetFormat::Hpgl) {
-    written.files = write_hpgl(sheets, out_path, co).files;
+    const RenderResult r = write_hpgl(sheets, out_path, co);
+    written.files = r.files;
+    written.pen_up_mm = r.pen_up_mm;
   } else if (plan.format == SheetFormat::CutterSvg) {
-    written.files = write_cutter_svg(sheets, out_path, co).files;
+    const RenderResult r = write_cutter_svg(sheets, out_path, co);
+    written.files = r.files;
+    written.pen_up_mm = r.pen_up_mm;
   } else {
     RenderOptions ro;
     AssemblyGuide guide;
@@ -250,7 +263,9 @@ SheetsWritten write_laid_out_sheets(const Sheets& sheets, const Mesh& mesh, cons
       // Print-and-cut: the cut lines of the same pages, in the same page coordinates.
       const std::filesystem::path p(out_path);
       const std::string cut = (p.parent_path() / (p.stem().string() + "-cut.svg")).string();
-      for (const std::string& f : write_cutter_svg(sheets, cut, co).files) written.files.push_back(f);
+      const RenderResult c = write_cutter_svg(sheets, cut, co);
+      for (const std::string& f : c.files) written.files.push_back(f);
+      written.pen_up_mm = c.pen_up_mm;
     }
   }
   if (!o.quiet)

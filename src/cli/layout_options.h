@@ -64,6 +64,7 @@ struct SheetsWritten {
   int guide_pages = 0;             ///< of them, the assembly guide's (the last ones)
   int pieces = 0;
   double scale = 0;                ///< mm on paper per model unit
+  double pen_up_mm = -1;           ///< cutter files (.dxf, .plt, plain or -cut.svg): pen-up travel, all pages; -1 none
 };
 
 /// Lays out `net` by `plan` (page numbers count the guide's pages) and writes it to `plan.out_path` in its format (.pdf, .svg, .png; .dxf and .plt

@@ -1,48 +1,19 @@
 #include "render/cutter_paths.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
 #include <optional>
 
+#include "render/point_index.h"
+
 namespace flowfold {
 
 namespace {
 
-constexpr double kSnap = 1e-6;  // mm: end points this close are one point
-constexpr double kCell = 1e-5;  // mm: hash cell, larger than kSnap so a neighbourhood of 3×3 cells covers it
-
-/// Points of a page merged within kSnap, in order of first appearance.
-class PointIndex {
- public:
-  int find(const Vec2& p) const {
-    const auto [cx, cy] = cell(p);
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy) {
-        auto it = cells_.find({cx + dx, cy + dy});
-        if (it == cells_.end()) continue;
-        for (int i : it->second)
-          if ((points_[i] - p).norm() <= kSnap) return i;
-      }
-    return -1;
-  }
-  int insert(const Vec2& p) {
-    if (int i = find(p); i >= 0) return i;
-    points_.push_back(p);
-    cells_[cell(p)].push_back(static_cast<int>(points_.size()) - 1);
-    return static_cast<int>(points_.size()) - 1;
-  }
-  const Vec2& operator[](int i) const { return points_[i]; }
-  int size() const { return static_cast<int>(points_.size()); }
-
- private:
-  static std::pair<long long, long long> cell(const Vec2& p) {
-    return {std::llround(p.x() / kCell), std::llround(p.y() / kCell)};
-  }
-  std::vector<Vec2> points_;
-  std::map<std::pair<long long, long long>, std::vector<int>> cells_;
-};
+constexpr double kSnap = kCutterSnap;
 
 using EdgeKey = std::pair<int, int>;  // (smaller point, larger point)
 EdgeKey key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
@@ -65,15 +36,61 @@ double signed_area(const std::vector<Vec2>& loop) {
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + ab * t)).norm();
+}
+
+/// The page's faces bucketed by a uniform grid of their bounding boxes, to find the piece a fold line
+/// borders: its midpoint lies on a side of one of that piece's faces (a tab's hinge on the side it hangs on).
+class FaceGrid {
+ public:
+  explicit FaceGrid(const Page& page) : page_(page) {
+    for (size_t i = 0; i < page.faces.size(); ++i) {
+      const auto [x0, y0, x1, y1] = box(page.faces[i]);
+      for (long long cx = cell(x0); cx <= cell(x1); ++cx)
+        for (long long cy = cell(y0); cy <= cell(y1); ++cy) cells_[{cx, cy}].push_back(static_cast<int>(i));
+    }
+  }
+  /// The piece of the first face (in page order) with a side through `p`, -1 when none.
+  int piece_at(const Vec2& p) const {
+    auto it = cells_.find({cell(p.x()), cell(p.y())});
+    if (it == cells_.end()) return -1;
+    for (int i : it->second) {
+      const auto& t = page_.faces[i];
+      for (int k = 0; k < 3; ++k)
+        if (distance_to_segment(p, t[k], t[(k + 1) % 3]) <= 1e-6)
+          return static_cast<size_t>(i) < page_.face_piece.size() ? page_.face_piece[i] : -1;
+    }
+    return -1;
+  }
+
+ private:
+  static constexpr double kGridCell = 5;  // mm
+  static long long cell(double v) { return static_cast<long long>(std::floor(v / kGridCell)); }
+  static std::array<double, 4> box(const std::array<Vec2, 3>& t) {
+    return {std::min({t[0].x(), t[1].x(), t[2].x()}) - 1e-6, std::min({t[0].y(), t[1].y(), t[2].y()}) - 1e-6,
+            std::max({t[0].x(), t[1].x(), t[2].x()}) + 1e-6, std::max({t[0].y(), t[1].y(), t[2].y()}) + 1e-6};
+  }
+  const Page& page_;
+  std::map<std::pair<long long, long long>, std::vector<int>> cells_;
+};
+
 }  // namespace
+
+FoldAction fold_action(const CutterOptions& options, FoldKind kind) {
+  return kind == FoldKind::Mountain ? options.mountain : kind == FoldKind::Valley ? options.valley : options.tab;
+}
 
 CutterPaths cutter_paths(const Page& page, const CutterOptions& options) {
   CutterPaths out;
-  for (const FoldLine& f : page.folds) {
-    const bool want = f.kind == FoldKind::Mountain ? options.score_mountain
-                      : f.kind == FoldKind::Valley ? options.score_valley
-                                                   : options.score_tab;
-    if (want && (f.line.b - f.line.a).norm() > kSnap) out.scores.push_back(f.line);
+  if (!page.folds.empty()) {
+    const FaceGrid grid(page);
+    for (const FoldLine& f : page.folds)
+      if (fold_action(options, f.kind) != FoldAction::Skip && (f.line.b - f.line.a).norm() > kSnap)
+        out.scores.push_back({f.line, f.kind, grid.piece_at((f.line.a + f.line.b) / 2.0)});
   }
 
   PointIndex pts;
@@ -100,11 +117,17 @@ CutterPaths cutter_paths(const Page& page, const CutterOptions& options) {
     const int piece = i < page.face_piece.size() ? page.face_piece[i] : -1;
     for (int k = 0; k < 3; ++k) own(t[k], t[(k + 1) % 3], c, piece);
   }
+  // A tab belongs to the piece of the face it hangs on (a piece whose every side has a tab is all tab sides).
+  std::map<int, int> mesh_face_piece;
+  for (size_t i = 0; i < page.face_mesh.size() && i < page.face_piece.size(); ++i)
+    mesh_face_piece.emplace(page.face_mesh[i], page.face_piece[i]);
   for (const Tab& tab : page.tabs) {
     if (tab.polygon.size() < 3) continue;
     Vec2 c(0, 0);
     for (const Vec2& p : tab.polygon) c += p / static_cast<double>(tab.polygon.size());
-    for (size_t k = 0; k < tab.polygon.size(); ++k) own(tab.polygon[k], tab.polygon[(k + 1) % tab.polygon.size()], c, -1);
+    const auto it = mesh_face_piece.find(tab.face);
+    const int piece = it == mesh_face_piece.end() ? -1 : it->second;
+    for (size_t k = 0; k < tab.polygon.size(); ++k) own(tab.polygon[k], tab.polygon[(k + 1) % tab.polygon.size()], c, piece);
   }
 
   // Half-edges 2e (a→b) and 2e+1 (b→a); at each point its outgoing half-edges by angle, counter-clockwise.

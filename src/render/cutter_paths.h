@@ -16,23 +16,40 @@ struct CutterPath {
   int piece = -1;  ///< index into Sheets::pieces (from the page's faces), -1 when not known
 };
 
+/// What a machine does along one kind of fold line: score it (one solid line on its own layer, colour or pen),
+/// perforate it (cut through in dashes of CutterOptions::perforation), or leave it out.
+enum class FoldAction { Score, Perforate, Skip };
+
 struct CutterOptions {
-  bool score_mountain = true;
-  bool score_valley = true;
-  bool score_tab = true;               ///< the hinges of glue tabs
-  std::vector<double> perforation;     ///< mm on/off for fold lines (cut through in dashes); empty = solid score
+  FoldAction mountain = FoldAction::Score;
+  FoldAction valley = FoldAction::Score;
+  FoldAction tab = FoldAction::Score;  ///< the hinges of glue tabs
+  std::vector<double> perforation;     ///< mm on/off for the kinds that are perforated
+  bool order_paths = true;             ///< join and order strokes for short pen-up travel (cutter_order.h)
+  bool group_tools = false;            ///< each piece's folds kind by kind (fewer tool changes, more travel)
   bool engrave_labels = true;          ///< piece names and edge ids (DXF ENGRAVE layer)
   double stroke_width = 0.025;         ///< mm, hairline: cutter software cuts it instead of tracing it
 };
+
+/// A fold line a machine draws, with its kind and the piece it lies in (-1 when not known).
+struct ScoreLine {
+  Segment line;
+  FoldKind kind = FoldKind::Mountain;
+  int piece = -1;
+};
+
+/// The action `options` asks for on folds of `kind`.
+FoldAction fold_action(const CutterOptions& options, FoldKind kind);
 
 struct CutterPaths {
   std::vector<CutterPath> outer;   ///< one closed loop per piece outline with its tabs
   std::vector<CutterPath> inner;   ///< closed cuts with paper around them (holes, pinched pockets)
   std::vector<CutterPath> open;    ///< cut chains that do not close (pieces cut by a tile window)
-  std::vector<Segment> scores;     ///< fold lines to score, each once, in page order
+  std::vector<ScoreLine> scores;   ///< fold lines to score or perforate, each once, in page order
 };
 
-/// Chains the page's cut segments into loops: each distinct segment is used once (duplicates dropped),
+/// The fold lines a machine draws (those whose action is not Skip), each with the piece whose face or tab it
+/// borders, then chains the page's cut segments into loops: each distinct segment is used once (duplicates dropped),
 /// end points closer than 1e-6 mm are one point. Loops are traced with the planar "next edge clockwise" rule,
 /// so a piece whose outline touches itself still gives one closed loop; a loop is kept when the side it
 /// faces is not paper (tested against the page's faces and tabs). Deterministic: page order decides.

@@ -6,6 +6,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/cutter_order.h"
+#include "render/cutter_svg.h"
 #include "render/text_outline.h"
 
 namespace flowfold {
@@ -16,7 +18,13 @@ struct Layer {
   const char* name;
   int color;  // AutoCAD colour index
 };
-constexpr Layer kCut{"CUT", 1}, kScore{"SCORE", 5}, kEngrave{"ENGRAVE", 7};
+constexpr Layer kEngrave{"ENGRAVE", 7};
+
+Layer layer_of(CutterTool tool) {
+  for (const CutterLayer& l : cutter_layers())
+    if (l.tool == tool) return {l.dxf_name, l.dxf_color};
+  return {"CUT", 1};
+}
 
 class PageWriter {
  public:
@@ -44,9 +52,12 @@ void write_tables(DL_Dxf& dxf, DL_WriterA& dw) {
   dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
   dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
   dw.tableEnd();
-  dw.tableLayers(4);
+  std::vector<Layer> layers;
+  for (const CutterLayer& l : cutter_layers()) layers.push_back({l.dxf_name, l.dxf_color});
+  layers.push_back(kEngrave);
+  dw.tableLayers(static_cast<int>(layers.size()) + 1);
   dxf.writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", 7, 0, "CONTINUOUS", 1.0));
-  for (const Layer& l : {kCut, kScore, kEngrave})
+  for (const Layer& l : layers)
     dxf.writeLayer(dw, DL_LayerData(l.name, 0), DL_Attributes("", l.color, 0, "CONTINUOUS", 1.0));
   dw.tableEnd();
   dw.tableStyle(1);
@@ -69,7 +80,7 @@ void write_tables(DL_Dxf& dxf, DL_WriterA& dw) {
   dw.sectionEnd();
 }
 
-void write_page(const Page& page, const std::string& file, const DxfOptions& o) {
+double write_page(const Page& page, const std::string& file, const DxfOptions& o) {
   DL_Dxf dxf;
   std::unique_ptr<DL_WriterA> dw(dxf.out(file.c_str(), DL_Codes::AC1015));
   if (!dw || dw->openFailed()) throw OutputError(file, "cannot open for writing");
@@ -91,21 +102,25 @@ void write_page(const Page& page, const std::string& file, const DxfOptions& o) 
 
   dw->sectionEntities();
   PageWriter w(dxf, *dw, page.height);
-  const CutterPaths paths = cutter_paths(page, o.cutter);
-  // Engraving and scoring first, cutting last: a piece cut free may move.
+  const CutterPlan plan = plan_cutter_page(page, o.cutter);
+  // Engraving first, then the machine order (each piece scored before it is cut free: it may move).
   if (o.cutter.engrave_labels)
     for (const Label& l : page.labels)
       if (l.kind == LabelKind::EdgeId || l.kind == LabelKind::Piece)
         for (const auto& loop : label_outlines(l, o.font)) w.polyline(loop, true, kEngrave);
-  for (const Segment& s : paths.scores)
-    for (const Segment& d : dash_segment(s, o.cutter.perforation)) w.polyline({d.a, d.b}, false, kScore);
-  for (const auto* group : {&paths.inner, &paths.open, &paths.outer})
-    for (const CutterPath& p : *group) w.polyline(p.points, p.closed, kCut);
+  for (const CutterStroke& s : plan.strokes) {
+    if (s.perforated && !o.cutter.perforation.empty())
+      for (const auto& dash : dash_polyline(s.points, s.closed, o.cutter.perforation))
+        w.polyline(dash, false, layer_of(s.tool));
+    else
+      w.polyline(s.points, s.closed, layer_of(s.tool));
+  }
   dw->sectionEnd();
   dxf.writeObjects(*dw);
   dxf.writeObjectsEnd(*dw);
   dw->dxfEOF();
   dw->close();
+  return plan.pen_up_mm;
 }
 
 }  // namespace
@@ -113,7 +128,9 @@ void write_page(const Page& page, const std::string& file, const DxfOptions& o) 
 RenderResult write_dxf(const Sheets& sheets, const std::string& path, const DxfOptions& options) {
   RenderResult result;
   result.files = write_page_files(path, static_cast<int>(sheets.pages.size()),
-                                  [&](int i, const std::string& tmp) { write_page(sheets.pages[i], tmp, options); });
+                                  [&](int i, const std::string& tmp) {
+                                    result.pen_up_mm += write_page(sheets.pages[i], tmp, options);
+                                  });
   return result;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // DXF for laser software (LightBurn, RDWorks, LaserGRBL, LibreCAD), written with dxflib (DXF 2000):
 // layer CUT (colour 1, red) with one closed polyline per piece outline with its tabs and inner cuts,
-// SCORE (colour 5, blue) with the fold lines (cut into dashes when the options ask for perforation),
-// ENGRAVE (colour 7) with piece names and edge ids as closed glyph-outline polylines. 1 unit = 1 mm
+// SCORE_MOUNTAIN (5, blue), SCORE_VALLEY (3, green) and SCORE_TAB (6, magenta) with the fold lines joined into
+// polylines (cut into dashes where the options perforate), in the machine order of cutter_order.h; ENGRAVE (7) with piece names and edge ids as closed glyph-outline polylines. 1 unit = 1 mm
 // ($INSUNITS 4), origin at the page's bottom-left corner, Y up (x, page height − y).
 #include <string>
 

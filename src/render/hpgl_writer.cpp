@@ -39,21 +39,27 @@ class Program {
 }  // namespace
 
 std::string hpgl_program(const Page& page, const CutterOptions& options) {
-  const CutterPaths paths = cutter_paths(page, options);
+  return hpgl_program(plan_cutter_page(page, options), page, options);
+}
+
+std::string hpgl_program(const CutterPlan& plan, const Page& page, const CutterOptions& options) {
   Program prog(page.height);
-  if (!paths.scores.empty()) prog.pen(2);
-  for (const Segment& s : paths.scores)
-    for (const Segment& d : dash_segment(s, options.perforation)) prog.stroke({d.a, d.b}, false);
-  prog.pen(1);
-  for (const auto* group : {&paths.inner, &paths.open, &paths.outer})
-    for (const CutterPath& p : *group) prog.stroke(p.points, p.closed);
+  for (const CutterStroke& s : plan.strokes) {
+    prog.pen(hpgl_pen(s.tool));
+    if (s.perforated && !options.perforation.empty())
+      for (const auto& dash : dash_polyline(s.points, s.closed, options.perforation)) prog.stroke(dash, false);
+    else
+      prog.stroke(s.points, s.closed);
+  }
   return prog.finish();
 }
 
 RenderResult write_hpgl(const Sheets& sheets, const std::string& path, const CutterOptions& options) {
   RenderResult result;
   result.files = write_page_files(path, static_cast<int>(sheets.pages.size()), [&](int i, const std::string& tmp) {
-    write_bytes_to(tmp, hpgl_program(sheets.pages[i], options), path);
+    const CutterPlan plan = plan_cutter_page(sheets.pages[i], options);
+    result.pen_up_mm += plan.pen_up_mm;
+    write_bytes_to(tmp, hpgl_program(plan, sheets.pages[i], options), path);
   });
   return result;
 }

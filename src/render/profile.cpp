@@ -150,10 +150,23 @@ Profile parse_profile(const std::string& text, const std::string& origin) {
         prof.cutter.marks = value;
       } else if (key == "perforation") prof.cutter.perforation = p.dash(value);
       else if (key == "engrave") prof.cutter.engrave = p.boolean(value);
-      else p.fail("unknown key '" + key + "' in [cutter] (svg, cut_file, marks, perforation, engrave)");
+      else if (key == "order") {
+        if (value != "travel" && value != "tools") p.fail("order must be travel or tools");
+        prof.cutter.group_tools = value == "tools";
+      } else if (key == "mountain" || key == "valley" || key == "tab_fold") {
+        if (value != "score" && value != "perforate" && value != "skip")
+          p.fail(key + " must be score, perforate or skip");
+        (key == "mountain" ? prof.cutter.mountain : key == "valley" ? prof.cutter.valley : prof.cutter.tab_fold) = value;
+      } else p.fail("unknown key '" + key + "' in [cutter] (svg, cut_file, marks, perforation, mountain, valley, tab_fold, order, engrave)");
     } else if (lines.count(section)) set_line(*lines.at(section), key, value, p);
     else if (fills.count(section)) set_fill(*fills.at(section), key, value, p);
     else set_text(*texts.at(section), key, value, p);
+  }
+  // Fold actions not given follow the perforation pattern; perforating needs one.
+  for (std::string* action : {&prof.cutter.mountain, &prof.cutter.valley, &prof.cutter.tab_fold}) {
+    if (action->empty()) *action = prof.cutter.perforation.empty() ? "score" : "perforate";
+    if (*action == "perforate" && prof.cutter.perforation.empty())
+      throw UsageError("profile " + origin + ": [cutter] perforate needs a pattern: perforation = ON OFF (mm)");
   }
   return prof;
 }

@@ -34,7 +34,11 @@ struct CutterStyle {
   bool plain_svg = false;           ///< svg = plain: a .svg output is the plain cutter SVG (render/cutter_svg.h)
   bool cut_file = false;            ///< cut_file = yes: a .pdf/.png print also writes OUT-cut.svg beside it
   std::string marks = "none";       ///< registration marks printed on the sheets: none or silhouette
-  std::vector<double> perforation;  ///< mm on/off along fold lines (cut through in dashes); empty = solid score
+  std::vector<double> perforation;  ///< mm on/off of the fold kinds that are perforated
+  /// What cutter outputs do along mountain folds, valley folds and tab hinges: "score", "perforate" (dashes of
+  /// `perforation`) or "skip". Not given: perforate when `perforation` is given, else score.
+  std::string mountain, valley, tab_fold;
+  bool group_tools = false;         ///< order = tools: each piece's folds kind by kind (fewer pen changes)
   bool engrave = true;              ///< engrave = yes: piece names and edge ids on the DXF ENGRAVE layer
 };
 

@@ -35,6 +35,7 @@ struct RenderOptions {
 struct RenderResult {
   std::vector<std::string> files;  ///< every file written, in page order
   std::vector<std::string> warnings;  ///< for the CLI (textures that could not be read)
+  double pen_up_mm = 0;               ///< cutter outputs: pen-up travel over all pages (render/cutter_order.h)
 };
 
 /// The file names a multi-file output uses: `path` itself for one page, else "stem-1.ext", "stem-2.ext", ...

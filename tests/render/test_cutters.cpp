@@ -1,7 +1,8 @@
 #include <doctest/doctest.h>
 
-#include <regex>
+#include <map>
 
+#include "render/cutter_order.h"
 #include "render/cutter_paths.h"
 #include "render/cutter_svg.h"
 #include "render/hpgl_writer.h"
@@ -157,13 +158,17 @@ TEST_CASE("cutter SVG: parses, only g/path, closed outlines, exact colours, mm p
       std::set<std::string> elements;
       const std::vector<SvgPath> paths = svg_paths(svg, elements);
       CHECK(elements == std::set<std::string>{"svg", "g", "path"});
-      // Every stroke colour is exactly one of the two; no fill.
-      const std::regex stroke(R"(stroke:(#[0-9A-Fa-f]{6}))");
-      for (auto it = std::sregex_iterator(svg.begin(), svg.end(), stroke); it != std::sregex_iterator(); ++it)
-        CHECK(((*it)[1] == "#FF0000" || (*it)[1] == "#0000FF"));
+      // Every stroke colour is exactly one of the four (cut, mountain, valley, tab hinge); no fill.
+      const std::set<std::string> colours = {kCutColor, kMountainColor, kValleyColor, kTabColor};
+      for (const SvgPath& p : paths) {
+        const size_t at = p.style.find("stroke:#");
+        REQUIRE(at != std::string::npos);
+        CHECK(colours.count(p.style.substr(at + 7, 7)) == 1);
+      }
       CHECK(svg.find("fill:none") != std::string::npos);
       CHECK(svg.find("fill:#") == std::string::npos);
-      // Scores first, then cuts; every cut path closed and red, every score blue.
+      CHECK(svg.find("xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"") != std::string::npos);
+      // Score layers first, then the cut layer; every cut path closed and red.
       bool seen_cut = false;
       double outline_total = 0;
       int outlines = 0;
@@ -177,9 +182,8 @@ TEST_CASE("cutter SVG: parses, only g/path, closed outlines, exact colours, mm p
           outline_total += polyline_length(pts, closed);
           ++outlines;
         } else {
-          CHECK(p.group == "score");
+          CHECK(p.group.rfind("score_", 0) == 0);
           CHECK_FALSE(seen_cut);
-          CHECK(p.style.find("stroke:#0000FF") != std::string::npos);
         }
       }
       // Independently: pieces on this page from the 3D mesh, tabs from the layout.
@@ -219,6 +223,7 @@ TEST_CASE("cutter SVG: one piece per outline, perforated folds dashed, same shee
 
   CutterOptions perforated;
   perforated.perforation = {1, 0.5};
+  perforated.mountain = perforated.valley = perforated.tab = FoldAction::Perforate;
   const std::string svg = cutter_svg(page, perforated);
   CHECK(svg.find("stroke:#0000FF;stroke-width:0.025;stroke-linecap:butt;stroke-linejoin:miter;stroke-dasharray:1,0.5") !=
         std::string::npos);
@@ -264,42 +269,45 @@ std::vector<HpglStroke> parse_hpgl(const std::string& text, double page_height, 
 
 }  // namespace
 
-TEST_CASE("HPGL: IN;SP1; header, scores on pen 2 before cuts on pen 1, each outline one closed stroke") {
+TEST_CASE("HPGL: IN;SP1; header, the plan's strokes on their tools' pens, each outline one closed stroke") {
   CutterTempDir dir("cutters-hpgl");
   const LaidOut& l = ico_pieces_layout();
   const RenderResult r = write_hpgl(l.sheets, dir.file("cut.plt"));
   REQUIRE(r.files.size() == l.sheets.pages.size());
+  double travel = 0;
   for (size_t pi = 0; pi < l.sheets.pages.size(); ++pi) {
     const Page& page = l.sheets.pages[pi];
     std::string head;
     const auto strokes = parse_hpgl(slurp(r.files[pi]), page.height, head);
     CHECK(head == "IN;SP1;");
+    const CutterPlan plan = plan_cutter_page(page);
+    travel += plan.pen_up_mm;
+    REQUIRE(strokes.size() == plan.strokes.size());
+    for (size_t i = 0; i < strokes.size(); ++i) {
+      const CutterStroke& want = plan.strokes[i];
+      CHECK(strokes[i].pen == hpgl_pen(want.tool));
+      const auto& pts = strokes[i].points;
+      REQUIRE(pts.size() == want.points.size() + (want.closed ? 1 : 0));
+      if (want.closed) CHECK((pts.front() - pts.back()).norm() == doctest::Approx(0));  // one closed stroke
+      for (size_t k = 0; k < want.points.size(); ++k)
+        CHECK((pts[k] - want.points[k]).norm() <= 0.5 / 40 * std::sqrt(2.0) + 1e-12);
+    }
+    // Each piece (one face each here) is cut out last: its outline after its tab hinges.
+    std::map<int, size_t> outline_at, last_fold;
+    for (size_t i = 0; i < plan.strokes.size(); ++i)
+      (plan.strokes[i].tool == CutterTool::Cut ? outline_at : last_fold)[plan.strokes[i].piece] = i;
+    for (const auto& [piece, at] : last_fold) {
+      CHECK(piece >= 0);
+      REQUIRE(outline_at.count(piece));
+      CHECK(at < outline_at[piece]);
+    }
+    // The cuts: inner and outer loops of the page, each once.
     const CutterPaths paths = cutter_paths(page);
-    std::vector<const HpglStroke*> cuts;
-    size_t scores = 0;
-    for (const HpglStroke& s : strokes) {
-      if (s.pen == 2) {
-        CHECK(cuts.empty());  // every score before the first cut
-        ++scores;
-      } else {
-        CHECK(s.pen == 1);
-        cuts.push_back(&s);
-      }
-    }
-    CHECK(scores == paths.scores.size());
-    REQUIRE(cuts.size() == paths.inner.size() + paths.outer.size());
-    std::vector<const CutterPath*> loops;
-    for (const auto& p : paths.inner) loops.push_back(&p);
-    for (const auto& p : paths.outer) loops.push_back(&p);
-    for (size_t i = 0; i < cuts.size(); ++i) {
-      const auto& pts = cuts[i]->points;
-      REQUIRE(pts.size() == loops[i]->points.size() + 1);
-      CHECK((pts.front() - pts.back()).norm() == doctest::Approx(0));  // back to the start: one closed stroke
-      for (size_t k = 0; k < loops[i]->points.size(); ++k)
-        CHECK((pts[k] - loops[i]->points[k]).norm() <= 0.5 / 40 * std::sqrt(2.0) + 1e-12);
-      CHECK(polyline_length(pts, false) == doctest::Approx(path_length(*loops[i])).epsilon(1e-3));
-    }
+    size_t cuts = 0;
+    for (const CutterStroke& s : plan.strokes) cuts += s.tool == CutterTool::Cut;
+    CHECK(cuts == paths.inner.size() + paths.outer.size() + paths.open.size());
   }
+  CHECK(r.pen_up_mm == doctest::Approx(travel));
 }
 
 TEST_CASE("registration: Silhouette type-1 marks where Studio puts them, keep-outs clear of the layout") {
