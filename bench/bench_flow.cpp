@@ -1,97 +1,121 @@
-// Flow benchmark (a program, not a timed test): per flow, median seconds per step and whole-schedule seconds
-// on bumpy spheres of about 2 000 and 20 000 faces.
-// Usage: bench_flow [--quick] [--flow NAME] [--faces N] [--steps BUDGET]
+// Flow benchmark (a program, not a timed test): per flow and shape, the steps and seconds the schedule takes to
+// reach a near-sphere (sphericity below 0.05, flow/shape_measures.h), the sphericity it ends at, the worst
+// triangle on the way (smallest quality and area ratio against the input, largest quasi-conformal distortion)
+// and why it stopped. Seconds are the median of --runs runs (setup included). AEF, which keeps the shape,
+// reports its largest vertex displacement relative to the diagonal instead of reaching the sphere.
+// Usage: bench_flow [--quick] [--flow NAME] [--shape blob|cactus|bumpy] [--faces N] [--steps BUDGET] [--runs N]
 #include <algorithm>
-#include <array>
-#include <map>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
 #include "flow/flow.h"
 #include "flow/schedule.h"
-#include "mesh/generators.h"
+#include "flow/shape_measures.h"
+#include "mesh/generators_shapes.h"
+#include "mesh/operators.h"
 
 using namespace flowfold;
 
 namespace {
 
-// A geodesic sphere of 20·n² faces (each icosahedron face split n×n, projected), with n chosen so the face
-// count is close to `target_faces`, stretched 1.6× along x and with smooth bumps, so that every flow has work.
-Mesh bumpy_mesh(int target_faces) {
-  const int n = std::max(1, static_cast<int>(std::lround(std::sqrt(target_faces / 20.0))));
-  const Mesh ico = make_icosphere(0);
-  Mesh m;
-  std::map<std::array<long long, 3>, int> index;  // welds the points shared by neighbouring icosahedron faces
-  auto vertex = [&](const Vec3& p) {
-    const Vec3 q = p.normalized();
-    const std::array<long long, 3> key{std::llround(q.x() * 1e9), std::llround(q.y() * 1e9), std::llround(q.z() * 1e9)};
-    auto [it, inserted] = index.emplace(key, m.num_vertices());
-    if (inserted) m.positions.push_back(q);
-    return it->second;
-  };
-  for (const Triangle& t : ico.faces) {
-    const Vec3 A = ico.positions[t[0]], B = ico.positions[t[1]], C = ico.positions[t[2]];
-    auto at = [&](int i, int j) { return vertex(A + (B - A) * (double(i) / n) + (C - A) * (double(j) / n)); };
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i + j < n; ++i) {
-        m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
-        if (i + j < n - 1) m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-      }
-    }
-  }
-  for (Vec3& p : m.positions) {
-    p *= 1.0 + 0.2 * std::sin(3 * p.x()) * std::sin(3 * p.y()) * std::sin(3 * p.z());
-    p.x() *= 1.6;
-  }
-  return m;
-}
-
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Mesh make_shape(const std::string& shape, int faces) {
+  const int n = std::max(1, static_cast<int>(std::lround(std::sqrt(faces / 20.0))));
+  if (shape == "cactus") return make_capsule_cactus(n);
+  if (shape == "bumpy") {
+    Mesh m = make_geodesic_sphere(n);
+    for (Vec3& p : m.positions) p *= 1.0 + 0.2 * std::sin(3 * p.x()) * std::sin(3 * p.y()) * std::sin(3 * p.z());
+    return m;
+  }
+  return make_bumpy_blob(faces);
+}
+
+struct Run {
+  double seconds = 0.0;          // whole schedule, setup included
+  double seconds_to_sphere = -1;  // to the first step below 0.05 (-1: never)
+  int steps_to_sphere = -1;
+  ScheduleResult result;
+};
+
+Run run_once(FlowKind kind, const Mesh& mesh, const ScheduleOptions& base) {
+  Run run;
+  std::vector<double> at;  // seconds at each recorded step
+  ScheduleOptions options = base;
+  const auto t0 = std::chrono::steady_clock::now();
+  options.progress = [&](const std::string&, double, const std::string&) { at.push_back(seconds_since(t0)); };
+  auto flow = make_flow(kind, mesh);
+  run.result = run_schedule(*flow, mesh.positions, mesh.faces, options);
+  run.seconds = seconds_since(t0);
+  const FlowHistory& h = run.result.history;
+  for (int n = 0; n <= h.steps(); ++n) {
+    if (sphericity(h.positions[n], mesh.faces) < 0.05) {
+      run.steps_to_sphere = n;
+      run.seconds_to_sphere = n == 0 ? 0.0 : at[static_cast<std::size_t>(n - 1)];
+      break;
+    }
+  }
+  return run;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<int> sizes{2000, 20000};
+  std::vector<std::string> shapes{"blob", "cactus"};
   std::string only;
+  int runs = 3;
   ScheduleOptions options;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) sizes = {2000};
     if (!std::strcmp(argv[i], "--flow") && i + 1 < argc) only = argv[++i];
+    if (!std::strcmp(argv[i], "--shape") && i + 1 < argc) shapes = {argv[++i]};
     if (!std::strcmp(argv[i], "--faces") && i + 1 < argc) sizes = {std::atoi(argv[++i])};
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) options.max_steps = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
   }
-  std::printf("%-6s %7s %6s %12s %12s %10s %s\n", "flow", "faces", "steps", "median_step", "schedule_s", "setup_s",
-              "stop");
-  for (int target : sizes) {
-    const Mesh mesh = bumpy_mesh(target);
-    for (FlowKind kind : all_flows()) {
-      if (!only.empty() && only != flow_name(kind)) continue;
-      const auto t0 = std::chrono::steady_clock::now();
-      auto flow = make_flow(kind, mesh);
-      const double setup = seconds_since(t0);
-      // Whole schedule, timed as the pipeline runs it (setup included in schedule_s).
-      const ScheduleResult r = run_schedule(*flow, mesh.positions, mesh.faces, options);
-      const double schedule = seconds_since(t0);
-      // Per step: re-run each recorded step on its own.
-      std::vector<double> per_step;
-      auto fresh = make_flow(kind, mesh);
-      for (int n = 0; n < r.history.steps(); ++n) {
-        const auto s0 = std::chrono::steady_clock::now();
-        const auto out = fresh->step(r.history.positions[n], r.history.step_size[n]);
-        per_step.push_back(seconds_since(s0));
-        if (out.empty()) return 1;
+  std::printf("%-6s %-7s %6s %6s %9s %9s %8s %10s %10s %8s %9s %s\n", "flow", "shape", "faces", "steps", "to_sphere",
+              "sphere_s", "total_s", "sphericity", "min_qual", "min_area", "qc_max", "stop");
+  for (const std::string& shape : shapes) {
+    for (int target : sizes) {
+      const Mesh mesh = make_shape(shape, target);
+      for (FlowKind kind : all_flows()) {
+        if (!only.empty() && only != flow_name(kind)) continue;
+        std::vector<double> total, to_sphere;
+        Run last;
+        for (int r = 0; r < runs; ++r) {
+          last = run_once(kind, mesh, options);
+          total.push_back(last.seconds);
+          to_sphere.push_back(last.seconds_to_sphere);
+        }
+        const FlowHistory& h = last.result.history;
+        double min_quality = 1.0, min_area = 1.0, qc_max = 1.0;
+        for (int n = 1; n <= h.steps(); ++n) {
+          const StepHealth health = step_health(mesh.positions, h.positions[n - 1], h.positions[n], mesh.faces);
+          min_quality = std::min(min_quality, health.min_quality_ratio);
+          min_area = std::min(min_area, health.min_area_ratio);
+          for (double q : quasi_conformal_distortions(mesh.positions, h.positions[n], mesh.faces)) qc_max = std::max(qc_max, q);
+        }
+        const double final_measure = kind == FlowKind::kAef
+                                         ? relative_displacement(mesh.positions, h.positions.back())
+                                         : sphericity(h.positions.back(), mesh.faces);
+        std::printf("%-6s %-7s %6d %6d %9d %9.3f %8.3f %10.4f %10.2e %8.1e %9.3g %s\n", flow_name(kind), shape.c_str(),
+                    mesh.num_faces(), h.steps(), last.steps_to_sphere, median(to_sphere), median(total), final_measure,
+                    min_quality, min_area, qc_max, schedule_stop_name(last.result.stop));
+        std::fflush(stdout);
       }
-      std::sort(per_step.begin(), per_step.end());
-      const double median = per_step.empty() ? 0.0 : per_step[per_step.size() / 2];
-      std::printf("%-6s %7d %6d %12.4f %12.3f %10.3f %s\n", flow_name(kind), mesh.num_faces(), r.history.steps(),
-                  median, schedule, setup, schedule_stop_name(r.stop));
-      std::fflush(stdout);
     }
   }
   return 0;

@@ -1,7 +1,8 @@
 // `flowfold transform IN --flow ccf2 [--steps N] [--out-dir DIR | --out OUT.obj]`: runs one surface flow with
 // the doubling schedule and writes the final shape (--out) or every recorded step (--out-dir, step_000.obj is
 // the input). Prints one line per step: t, energy, min/max triangle area ratio vs the input, max
-// quasi-conformal distortion vs the input. See docs/cli.md.
+// quasi-conformal distortion vs the input, sphericity (the relative spread of the vertex distances to the
+// centroid: below 0.05 is a near-sphere). See docs/cli.md.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "core/output_paths.h"
 #include "flow/flow.h"
 #include "flow/schedule.h"
+#include "flow/shape_measures.h"
 #include "mesh/obj_writer.h"
 #include "mesh/operators.h"
 #include "mesh/validate.h"
@@ -101,11 +103,12 @@ int run_transform(const TransformArgs& args, const GlobalOptions& global) {
   std::printf("# %s on %s: %d faces, t_min %.6g, t_max %.6g\n", args.flow.c_str(), args.path.c_str(),
               mesh.num_faces(), args.t_min > 0 ? args.t_min : flow->t_min(),
               args.t_max > 0 ? args.t_max : flow->t_max());
-  std::printf("%-5s %-12s %-14s %-12s %-12s %-12s\n", "step", "t", "energy", "area_min", "area_max", "qc_max");
+  std::printf("%-5s %-12s %-14s %-12s %-12s %-12s %-10s\n", "step", "t", "energy", "area_min", "area_max", "qc_max",
+              "sphericity");
   for (int n = 0; n <= h.steps(); ++n) {
     const StepStats s = step_stats(mesh.positions, h.positions[n], mesh.faces);
-    std::printf("%-5d %-12.6g %-14.8g %-12.6g %-12.6g %-12.6g\n", n, n == 0 ? 0.0 : h.step_size[n - 1], h.energy[n],
-                s.area_min, s.area_max, s.qc_max);
+    std::printf("%-5d %-12.6g %-14.8g %-12.6g %-12.6g %-12.6g %-10.4g\n", n, n == 0 ? 0.0 : h.step_size[n - 1],
+                h.energy[n], s.area_min, s.area_max, s.qc_max, sphericity(h.positions[n], mesh.faces));
   }
   std::printf("# stopped: %s%s%s\n", schedule_stop_name(result.stop), result.detail.empty() ? "" : ": ",
               result.detail.c_str());

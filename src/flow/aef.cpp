@@ -33,6 +33,7 @@ class AefFlow final : public Flow {
   }
 
   std::vector<Vec3> step(const std::vector<Vec3>& positions, double t) override {
+    require_step_size(kind(), t, t_max());
     const std::vector<Vec3> normal = vertex_normals(positions, faces_, NormalWeight::kArea);
     std::vector<Vec3> sum(positions.size(), Vec3::Zero());
     std::vector<int> count(positions.size(), 0);

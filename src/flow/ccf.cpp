@@ -86,6 +86,7 @@ class CcfFlow final : public Flow {
   double energy(const std::vector<Vec3>& positions) const override { return willmore_energy(positions, faces_); }
 
   std::vector<Vec3> step(const std::vector<Vec3>& positions, double t) override {
+    require_step_size(kind(), t, t_max());
     const std::vector<Vec3> X = normalized(positions, faces_);
     const int nv = static_cast<int>(X.size());
     const int nf = static_cast<int>(faces_.size());

@@ -22,6 +22,7 @@ class CmcfFlow final : public Flow {
   double energy(const std::vector<Vec3>& positions) const override { return willmore_energy(positions, faces_); }
 
   std::vector<Vec3> step(const std::vector<Vec3>& positions, double t) override {
+    require_step_size(kind(), t, t_max());
     const std::vector<Vec3> X = normalized(positions, faces_);
     const SparseMatrix M = mass_matrix(X, faces_, MassKind::kBarycentric);
     const SparseMatrix A = M - t * L0_;  // same pattern every step: L₀ has a full diagonal

@@ -57,6 +57,7 @@ class EnafFlow final : public Flow {
   }
 
   std::vector<Vec3> step(const std::vector<Vec3>& positions, double t) override {
+    require_step_size(kind(), t, t_max());
     const std::vector<Vec3> fn = face_normals(positions, faces_);
     const std::vector<double> fa = face_areas(positions, faces_);
     const std::vector<Vec3> vn = vertex_normals(positions, faces_, NormalWeight::kArea);

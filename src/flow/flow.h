@@ -50,10 +50,11 @@ class Flow {
   /// (CCF, IIF: t < 1; cMCF: t < 1/(2 λ_max(−L₀)) on the unit-area input; ENAF, AEF: t ≤ 1).
   virtual double t_min() const = 0;
   virtual double t_max() const = 0;
-  /// An energy that falls as the flow works (CCF/cMCF/IIF: Willmore energy Σ H² A; ENAF: Σ angle deficit²;
-  /// AEF: Σ over corners (θ − π/3)²).
+  /// The flow's energy (CCF/cMCF/IIF: Willmore energy Σ H² A; ENAF: Σ angle deficit²; AEF: Σ over corners
+  /// (θ − π/3)²). It falls overall, not at every step for every flow (cMCF's Willmore energy rises on some
+  /// steps); docs/approximation.md says which flow descends which.
   virtual double energy(const std::vector<Vec3>& positions) const = 0;
-  /// One step of size t from `positions`. May return non-finite or degenerate positions on a hopeless
+  /// One step of size t from `positions`, 0 < t ≤ t_max() (\throw UsageError otherwise). May return non-finite or degenerate positions on a hopeless
   /// input; the schedule checks every step. \throw SolverError when a factorisation fails.
   virtual std::vector<Vec3> step(const std::vector<Vec3>& positions, double t) = 0;
 };

@@ -1,6 +1,7 @@
 #include "flow/flow_common.h"
 
 #include <cmath>
+#include <string>
 
 #include "core/error.h"
 
@@ -47,6 +48,12 @@ Eigen::MatrixXd SymmetricSolver::solve(const Eigen::MatrixXd& b) const {
   Eigen::MatrixXd x = ldlt_.solve(b);
   if (ldlt_.info() != Eigen::Success) throw SolverError("sparse LDLT solve failed");
   return x;
+}
+
+void require_step_size(FlowKind kind, double t, double t_max) {
+  if (t > 0.0 && t <= t_max * (1.0 + 1e-12)) return;
+  throw UsageError(std::string(flow_name(kind)) + ": step size " + std::to_string(t) + " outside (0, " +
+                   std::to_string(t_max) + "], the flow's stable range (paper §4.2)");
 }
 
 Eigen::MatrixXd to_matrix(const std::vector<Vec3>& positions) {

@@ -35,6 +35,10 @@ class SymmetricSolver {
   Eigen::Index rows_ = 0, nonzeros_ = 0;
 };
 
+/// The paper's §4.2 step bounds, enforced by every flow's step(): 0 < t ≤ t_max.
+/// \throw UsageError naming the flow and its limit otherwise.
+void require_step_size(FlowKind kind, double t, double t_max);
+
 Eigen::MatrixXd to_matrix(const std::vector<Vec3>& positions);
 std::vector<Vec3> to_positions(const Eigen::MatrixXd& X);
 

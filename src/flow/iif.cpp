@@ -18,6 +18,7 @@ class IifFlow final : public Flow {
   double energy(const std::vector<Vec3>& positions) const override { return willmore_energy(positions, faces_); }
 
   std::vector<Vec3> step(const std::vector<Vec3>& positions, double t) override {
+    require_step_size(kind(), t, t_max());
     const std::vector<Vec3> X = normalized(positions, faces_);
     const Eigen::VectorXd m = mass_diagonal(X, faces_);
     const std::vector<Vec3> N = vertex_normals(X, faces_, NormalWeight::kArea);
