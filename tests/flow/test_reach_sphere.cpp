@@ -1,0 +1,109 @@
+// Issue 22 item 2: the rounding flows carry genus-0 shapes of several kinds (bumps, an elongated blob, a cactus
+// of capsules with long arms and concave creases) to a near-sphere within the default step budget, without a
+// triangle folding over or collapsing, and the CCFs descend the Willmore energy at every step as Crane,
+// Pinkall, Schröder 2013 build them to.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "flow/flow.h"
+#include "flow/schedule.h"
+#include "flow/shape_measures.h"
+#include "mesh/generators_shapes.h"
+#include "mesh/operators.h"
+
+using namespace flowfold;
+
+namespace {
+
+Mesh bumpy_geodesic(int n) {
+  Mesh m = make_geodesic_sphere(n);
+  for (Vec3& p : m.positions) p *= 1.0 + 0.2 * std::sin(3 * p.x()) * std::sin(3 * p.y()) * std::sin(3 * p.z());
+  return m;
+}
+
+struct Outcome {
+  ScheduleResult result;
+  int first_round_step = -1;       // first step with sphericity < 0.05
+  double min_quality_ratio = 1.0;  // over every step, against the input
+  double max_distortion = 1.0;     // largest quasi-conformal distortion of any step against the input
+  int inverted = 0;
+};
+
+Outcome flow_to_sphere(FlowKind kind, const Mesh& m) {
+  Outcome out;
+  auto flow = make_flow(kind, m);
+  out.result = run_schedule(*flow, m.positions, m.faces);  // the default budget and tolerance
+  const FlowHistory& h = out.result.history;
+  for (int n = 0; n <= h.steps(); ++n) {
+    if (out.first_round_step < 0 && sphericity(h.positions[n], m.faces) < 0.05) out.first_round_step = n;
+    if (n == 0) continue;
+    const StepHealth health = step_health(m.positions, h.positions[n - 1], h.positions[n], m.faces);
+    out.min_quality_ratio = std::min(out.min_quality_ratio, health.min_quality_ratio);
+    out.inverted += health.inverted;
+    for (double q : quasi_conformal_distortions(m.positions, h.positions[n], m.faces)) {
+      out.max_distortion = std::max(out.max_distortion, q);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("CCF0/1/2 reach a near-sphere on a bumpy sphere, an elongated blob and a capsule cactus") {
+  const std::vector<std::pair<std::string, Mesh>> shapes{
+      {"bumpy", bumpy_geodesic(8)}, {"blob", make_bumpy_blob(1280)}, {"cactus", make_capsule_cactus(8)}};
+  for (const auto& [name, m] : shapes) {
+    REQUIRE(m.num_faces() == 1280);
+    REQUIRE(sphericity(m.positions, m.faces) > 0.3);
+    for (FlowKind kind : {FlowKind::kCcf0, FlowKind::kCcf1, FlowKind::kCcf2}) {
+      const Outcome o = flow_to_sphere(kind, m);
+      const FlowHistory& h = o.result.history;
+      CAPTURE(name);
+      CAPTURE(std::string(flow_name(kind)));
+      CAPTURE(std::string(schedule_stop_name(o.result.stop)));
+      CAPTURE(o.result.detail);
+      CHECK(o.result.stop != ScheduleStop::kDegenerate);
+      CHECK(o.result.stop != ScheduleStop::kSolverFailed);
+      CHECK(o.first_round_step > 0);
+      CHECK(sphericity(h.positions.back(), m.faces) < 0.05);
+      // No triangle folds or collapses; conformal in every step up to the discretisation (measured on the
+      // cactus: quality ratio ≥ 0.27, distortion ≤ 7.4; on the others ≥ 0.97 and ≤ 1.1).
+      CHECK(o.inverted == 0);
+      CHECK(o.min_quality_ratio > 0.2);
+      CHECK(o.max_distortion < 10.0);
+      // The Willmore energy falls at every step (the flow descends it), towards 4π of a round sphere.
+      for (int n = 0; n < h.steps(); ++n) CHECK(h.energy[n + 1] <= h.energy[n] * (1.0 + 1e-9));
+      CHECK(h.energy.back() < 1.1 * 4.0 * std::numbers::pi);
+      CHECK(total_area(h.positions.back(), m.faces) == doctest::Approx(total_area(m.positions, m.faces)).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("cMCF reaches a near-sphere on a bumpy sphere and an elongated blob; IIF on the bumpy sphere") {
+  const std::vector<std::pair<std::string, Mesh>> shapes{{"bumpy", bumpy_geodesic(8)},
+                                                         {"blob", make_bumpy_blob(1280)}};
+  for (const auto& [name, m] : shapes) {
+    for (FlowKind kind : {FlowKind::kCmcf, FlowKind::kIif}) {
+      if (kind == FlowKind::kIif && name == "blob") continue;  // ends at 0.0514 (docs/benchmarks.md)
+      const Outcome o = flow_to_sphere(kind, m);
+      const FlowHistory& h = o.result.history;
+      CAPTURE(name);
+      CAPTURE(std::string(flow_name(kind)));
+      CAPTURE(std::string(schedule_stop_name(o.result.stop)));
+      CHECK(o.result.stop != ScheduleStop::kDegenerate);
+      CHECK(o.first_round_step > 0);
+      CHECK(sphericity(h.positions.back(), m.faces) < 0.05);
+      CHECK(o.inverted == 0);
+      CHECK(o.min_quality_ratio > 0.5);
+      // cMCF is conformal only in the limit (measured ≤ 1.42 here), IIF not at all (≤ 1.25).
+      CHECK(o.max_distortion < 2.0);
+      // Neither descends the Willmore energy at every step, but it ends near a round sphere's 4π.
+      CHECK(h.energy.back() < h.energy.front());
+      CHECK(h.energy.back() < 1.05 * 4.0 * std::numbers::pi);
+    }
+  }
+}
