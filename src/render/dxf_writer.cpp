@@ -2,7 +2,11 @@
 
 #include <dxflib/dl_dxf.h>
 
+#include <fstream>
+#include <map>
 #include <memory>
+#include <sstream>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -80,6 +84,51 @@ void write_tables(DL_Dxf& dxf, DL_WriterA& dw) {
   dw.sectionEnd();
 }
 
+/// dxflib writes the OBJECTS section's dictionaries, layouts and variables without their owner (group 330),
+/// which strict readers report (ezdxf's audit "fixes" them). Each object referenced from a dictionary entry
+/// (350/360) is owned by that dictionary: its 330 goes right after its handle (5), where DXF puts it.
+std::string with_object_owners(const std::string& dxf) {
+  std::vector<std::pair<std::string, std::string>> pairs;  // (code line as written, value)
+  std::istringstream in(dxf);
+  std::string code, value;
+  while (std::getline(in, code) && std::getline(in, value)) pairs.emplace_back(code, value);
+  auto trimmed = [](const std::string& s) {
+    const size_t b = s.find_first_not_of(" \r"), e = s.find_last_not_of(" \r");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  };
+  size_t begin = pairs.size(), end = pairs.size();
+  for (size_t i = 0; i + 1 < pairs.size(); ++i)
+    if (trimmed(pairs[i].first) == "2" && trimmed(pairs[i].second) == "OBJECTS") begin = i + 1;
+    else if (begin < pairs.size() && i > begin && trimmed(pairs[i].first) == "0" && trimmed(pairs[i].second) == "ENDSEC") {
+      end = i;
+      break;
+    }
+  if (begin >= end) return dxf;
+  std::map<std::string, std::string> owner;
+  std::string current;
+  for (size_t i = begin; i < end; ++i) {
+    const std::string c = trimmed(pairs[i].first);
+    if (c == "0") current.clear();
+    else if (c == "5" && current.empty()) current = trimmed(pairs[i].second);
+    else if ((c == "350" || c == "360") && !current.empty()) owner.emplace(trimmed(pairs[i].second), current);
+  }
+  std::string out;
+  out.reserve(dxf.size() + owner.size() * 16);
+  bool in_object = false, has_owner = false;
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const std::string c = trimmed(pairs[i].first);
+    if (i >= begin && i < end && c == "0") in_object = true, has_owner = false;
+    if (c == "330") has_owner = true;
+    out += pairs[i].first + "\n" + pairs[i].second + "\n";
+    if (in_object && i >= begin && i < end && c == "5" && !has_owner) {
+      auto it = owner.find(trimmed(pairs[i].second));
+      if (it != owner.end()) out += "330\n" + it->second + "\n";
+      in_object = false;
+    }
+  }
+  return out;
+}
+
 double write_page(const Page& page, const std::string& file, const DxfOptions& o) {
   DL_Dxf dxf;
   std::unique_ptr<DL_WriterA> dw(dxf.out(file.c_str(), DL_Codes::AC1015));
@@ -120,6 +169,16 @@ double write_page(const Page& page, const std::string& file, const DxfOptions& o
   dxf.writeObjectsEnd(*dw);
   dw->dxfEOF();
   dw->close();
+  std::string text;
+  {
+    std::ifstream f(file, std::ios::binary);
+    std::ostringstream ss;
+    ss << f.rdbuf();
+    text = ss.str();
+  }
+  std::ofstream f(file, std::ios::binary | std::ios::trunc);
+  f << with_object_owners(text);
+  if (!f.flush()) throw OutputError(file, "cannot write");
   return plan.pen_up_mm;
 }
 

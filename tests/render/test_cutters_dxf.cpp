@@ -82,6 +82,7 @@ TEST_CASE("DXF: ezdxf reads and audits it clean: mm, a layer per tool, closed ou
       auto r = read_with_ezdxf(py, res.files[pi], dir.path.string());
       CHECK(r["insunits"] == std::vector<double>{4});
       CHECK(r["audit_errors"] == std::vector<double>{0});
+      CHECK(r["audit_fixes"] == std::vector<double>{0});  // every object with the owner strict readers expect
       CHECK(r["layer_CUT"] == std::vector<double>{1});
       CHECK(r["layer_SCORE_MOUNTAIN"] == std::vector<double>{5});
       CHECK(r["layer_SCORE_VALLEY"] == std::vector<double>{3});
