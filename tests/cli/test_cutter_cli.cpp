@@ -54,12 +54,20 @@ TEST_CASE("cutter CLI: -o OUT.dxf|.plt|.svg with a cutter profile picks the cutt
   CHECK(dxf.find("ENGRAVE") != std::string::npos);
   REQUIRE(flowfold(cube + " -o " + dir.file("cube.plt") + " --profile plotter", dir) == 0);
   CHECK(slurp(dir.file("cube.plt")).rfind("IN;SP1;", 0) == 0);
+  // The summary says how far the pen travels raised; a print says nothing of it.
+  const std::string summary = slurp(dir.file("stderr.txt"));
+  const size_t at = summary.find("pen-up travel ");
+  REQUIRE(at != std::string::npos);
+  const double metres = std::stod(summary.substr(at + 14));
+  CHECK(metres > 0);
+  CHECK(metres < 2);  // one A4 page: a few strokes across it at most
   REQUIRE(flowfold(cube + " -o " + dir.file("laser.svg") + " --profile laser", dir) == 0);
   const std::string plain = slurp(dir.file("laser.svg"));
   CHECK(plain.find("<g id=\"cut\"") != std::string::npos);
   CHECK(plain.find("<use") == std::string::npos);
   CHECK(plain.find("<text") == std::string::npos);
   REQUIRE(flowfold(cube + " -o " + dir.file("print.svg"), dir) == 0);
+  CHECK(slurp(dir.file("stderr.txt")).find("pen-up travel") == std::string::npos);
   CHECK(slurp(dir.file("print.svg")).find("<g id=\"cut\"") == std::string::npos);  // the print drawing
   CHECK(flowfold(cube + " -o " + dir.file("cube.xyz") + " --profile laser", dir) == 2);
 }
