@@ -38,14 +38,15 @@ PageFrame frame_of(const Sheets& sheets) {
   return f;
 }
 
-// Height of the four views on the first page: what the list leaves, within half to three quarters.
+// Height of the four views on the first page: what the list leaves, within 40 % to 72 % of the page.
 double views_height(const PageFrame& f, int pieces) {
   const double list = kListHead + std::ceil(pieces / static_cast<double>(f.columns)) * kRow;
-  return std::clamp(f.avail - list, 0.5 * f.avail, 0.72 * f.avail);
+  return std::clamp(f.avail - list, 0.4 * f.avail, 0.72 * f.avail);
 }
 
 int rows_first(const PageFrame& f, int pieces) {
-  return std::max(0, static_cast<int>((f.avail - views_height(f, pieces) - kListHead) / kRow));
+  // The slack keeps a list sized to fit from losing its last row to rounding.
+  return std::max(0, static_cast<int>((f.avail - views_height(f, pieces) - kListHead) / kRow + 1e-6));
 }
 int rows_other(const PageFrame& f) { return std::max(1, static_cast<int>((f.avail - kListHead) / kRow)); }
 
@@ -369,7 +370,23 @@ GuideView card(const Model& m, int piece, const std::vector<GuidePiece>& pieces,
     t.faded = t.piece != piece;
     t.grey = t.faded && !std::binary_search(nb.begin(), nb.end(), t.piece);
   }
-  v.names = place_names(rasterize(v.triangles, depth, box), box, pieces);
+  const IdBuffer ids = rasterize(v.triangles, depth, box);
+  v.names = place_names(ids, box, pieces);
+  // A ring around the pixels where the piece shows: a small piece is otherwise lost in the grey.
+  Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (size_t i = 0; i < ids.id.size(); ++i)
+    if (ids.id[i] == piece) {
+      const Vec2 q((i % ids.w + 0.5) / kPixelsPerMm, (i / ids.w + 0.5) / kPixelsPerMm);
+      lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    }
+  if (lo.x() <= hi.x() && (hi - lo).norm() > 0.4 * box.width()) {
+    // Large enough to see: no ring.
+  } else if (lo.x() <= hi.x()) {
+    v.ring_center = Vec2(box.x0, box.y0) + 0.5 * (lo + hi);
+    v.ring_radius = std::max(3.0, 0.5 * (hi - lo).norm() + 1.5);
+  } else {
+    v.caption += " (hidden from every side)";
+  }
   // On a card the piece's own name is the point; its neighbours' names help too, others would be clutter.
   std::erase_if(v.names, [&](const Label& l) {
     for (size_t q = 0; q < pieces.size(); ++q)

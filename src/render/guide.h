@@ -40,6 +40,9 @@ struct GuideView {
   Rect box;                       ///< where the view is drawn (its caption above it)
   std::vector<GuideTriangle> triangles;
   std::vector<Label> names;       ///< piece names, each where most of that piece shows
+  /// A card's ring around where its piece shows (radius 0: none), so a small piece is found at a glance.
+  Vec2 ring_center{0, 0};
+  double ring_radius = 0;
 };
 
 /// A colour sample and the text after it.

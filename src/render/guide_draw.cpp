@@ -94,6 +94,13 @@ void draw_view(cairo_t* cr, const AssemblyGuide& g, const GuideView& v, const Pr
       cairo_stroke(cr);
     }
   }
+  if (v.ring_radius > 0) {
+    cairo_new_path(cr);
+    cairo_arc(cr, v.ring_center.x(), v.ring_center.y(), v.ring_radius, 0, 2 * M_PI);
+    cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
+    cairo_set_line_width(cr, 0.4);
+    cairo_stroke(cr);
+  }
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   for (const Label& l : v.names) draw_text(cr, l, prof.font);
   cairo_restore(cr);
