@@ -131,6 +131,9 @@ Local Layouter::orient(const Draft& d) const {
   }
   for (const auto& t : d.faces) out.faces.push_back({place(t[0]), place(t[1]), place(t[2])});
   out.face_mesh = d.face_mesh;
+  for (size_t k = 0; k + 3 < d.extra_ink.size(); k += 4)
+    out.extra_ink.push_back({place(d.extra_ink[k]), place(d.extra_ink[k + 1]), place(d.extra_ink[k + 2]),
+                             place(d.extra_ink[k + 3])});
   for (const auto& l : d.labels) {
     const Vec2 dir = map_dir(l.dir);
     out.labels.push_back({l.text, place(l.center), std::atan2(dir.y(), dir.x()), l.height, l.max_width, l.kind});

@@ -35,9 +35,11 @@ enum class TabPlacement {
   FirstFit,
 };
 
-/// How pieces (their bounding boxes, turned by 90° where that fits better) are packed onto pages.
+/// How pieces are packed onto pages: by their bounding boxes (turned by 90° where that fits better), or by
+/// their outlines (layout/nesting.h).
 enum class Packing {
-  Fewest,   ///< both below, keeping the one with fewer pages (skyline on a tie); the default
+  Fewest,   ///< all below, keeping the one with the fewest pages (skyline, then shelf on a tie); the default
+  Nest,     ///< by outlines: into each other's concavities, in eighth turns, each as high up the page as it fits
   Skyline,  ///< largest box first, each where its bottom edge ends highest up on the first page it fits
   Shelf,    ///< rows of pieces, tallest first, each row as high as its first piece
 };

@@ -53,8 +53,22 @@ struct Local {
   std::vector<int> face_mesh;  // mesh face of each entry of faces
   std::vector<Label> labels;
   std::vector<Segment> leaders;
+  std::vector<std::array<Vec2, 4>> extra_ink;  // boxes of labels outside the piece
   double w = 0, h = 0;
 };
+
+/// Where a piece goes on its page: page point = offset + (R(angle) · local point + shift) (y down: a positive
+/// angle turns it clockwise as seen on the page). `shift` keeps a quarter-turned box at its origin.
+struct Pose {
+  double angle = 0;
+  Vec2 offset = Vec2(0, 0);
+  Vec2 shift = Vec2(0, 0);
+};
+
+/// The pose of a piece whose box is put at `origin`, as it is or turned by a quarter: (x, y) → (h − y, x).
+inline Pose box_pose(const Local& l, const Vec2& origin, bool quarter_turn) {
+  return quarter_turn ? Pose{kPi / 2, origin, Vec2(l.h, 0)} : Pose{0, origin, Vec2(0, 0)};
+}
 
 /// The factor by which `l` must shrink to fit `area` turned the better way (>= 1: it fits).
 inline double fit_ratio(const Rect& area, const Local& l) {
@@ -104,7 +118,8 @@ class Layouter {
   int note_lines() const { return static_cast<int>(opt_.notes.size()) + (opt_.approximation_deviation > 0); }
   void place_pieces(const std::vector<Local>& locals);
   void pack(const std::vector<Local>& locals, Packing packing);
-  void add_piece_to_page(Page& page, const Local& local, int piece, const Vec2& origin, bool rotated) const;
+  void add_piece_to_page(Page& page, const Local& local, int piece, const Pose& pose) const;
+  void nest(const std::vector<Local>& locals);
   void tile_piece(const Local& local, int piece);
   Page new_page() const;
 

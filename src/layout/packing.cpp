@@ -1,13 +1,35 @@
 #include "layout/layouter.h"
+#include "layout/nesting.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace flowfold::layout_detail {
 
-void Layouter::add_piece_to_page(Page& page, const Local& local, int piece, const Vec2& origin, bool rotated) const {
-  // A quarter turn keeps handedness: (x, y) → (h − y, x).
-  auto tr = [&](const Vec2& p) { return rotated ? Vec2(origin + Vec2(local.h - p.y(), p.x())) : Vec2(origin + p); };
+namespace {
+
+constexpr size_t kNestPagesMax = 30;
+
+/// cos and sin of a turn, exact for multiples of a quarter (so quarter turns keep the very same doubles).
+std::pair<double, double> cos_sin(double angle) {
+  const double quarters = std::round(angle / (kPi / 2));
+  if (std::abs(angle - quarters * (kPi / 2)) < 1e-12) {
+    constexpr double c[4] = {1, 0, -1, 0}, s[4] = {0, 1, 0, -1};
+    const int k = static_cast<int>(((static_cast<long long>(quarters) % 4) + 4) % 4);
+    return {c[k], s[k]};
+  }
+  return {std::cos(angle), std::sin(angle)};
+}
+
+}  // namespace
+
+void Layouter::add_piece_to_page(Page& page, const Local& local, int piece, const Pose& pose) const {
+  // A turn keeps handedness.
+  const auto [cos_a, sin_a] = cos_sin(pose.angle);
+  auto tr = [&](const Vec2& p) {
+    return Vec2(pose.offset + Vec2(pose.shift.x() + (cos_a * p.x() - sin_a * p.y()),
+                                   pose.shift.y() + (sin_a * p.x() + cos_a * p.y())));
+  };
   for (const auto& s : local.cuts) page.cuts.push_back({tr(s.a), tr(s.b)});
   for (const auto& f : local.folds) page.folds.push_back({{tr(f.line.a), tr(f.line.b)}, f.kind, f.angle_deg});
   for (const auto& s : local.leaders) page.leaders.push_back({tr(s.a), tr(s.b)});
@@ -26,7 +48,7 @@ void Layouter::add_piece_to_page(Page& page, const Local& local, int piece, cons
   }
   for (Label l : local.labels) {
     l.center = tr(l.center);
-    if (rotated) l.angle_rad += kPi / 2;
+    l.angle_rad += pose.angle;
     // Readable on the page: piece names upright (they sit in a circle, any angle fits), edge ids never
     // upside down (turning a box about its centre by 180° covers the same box).
     if (l.kind == LabelKind::Piece) l.angle_rad = 0;
@@ -38,20 +60,73 @@ void Layouter::add_piece_to_page(Page& page, const Local& local, int piece, cons
 }
 
 void Layouter::place_pieces(const std::vector<Local>& locals) {
+  if (opt_.packing == Packing::Nest) return nest(locals);
   if (opt_.packing != Packing::Fewest) return pack(locals, opt_.packing);
-  // Both packings (milliseconds each), keeping the one with fewer pages; skyline on a tie.
+  // Every packing (milliseconds to a second each), keeping the one with the fewest pages: skyline on a tie,
+  // then shelf, so that nesting changes a layout only where it saves a page.
   const Sheets before = sheets_;
   const auto tiles_before = page_tile_;
-  pack(locals, Packing::Skyline);
-  Sheets sky = std::move(sheets_);
-  auto sky_tiles = std::move(page_tile_);
-  sheets_ = before;
-  page_tile_ = tiles_before;
-  pack(locals, Packing::Shelf);
-  if (sky.pages.size() <= sheets_.pages.size()) {
-    sheets_ = std::move(sky);
-    page_tile_ = std::move(sky_tiles);
+  struct Candidate {
+    Sheets sheets;
+    std::vector<std::optional<Tile>> tiles;
+  };
+  std::optional<Candidate> best;
+  for (const Packing packing : {Packing::Skyline, Packing::Shelf, Packing::Nest}) {
+    // Nesting scans every open page for every piece: 600 pieces on 100 pages took 3.7 s against the box
+    // packers' 0.1 s. Beyond kNestPagesMax pages (poster sizes) the boxes are kept.
+    if (packing == Packing::Nest && best->sheets.pages.size() > kNestPagesMax) continue;
+    sheets_ = before;
+    page_tile_ = tiles_before;
+    if (packing == Packing::Nest) nest(locals);
+    else pack(locals, packing);
+    if (!best || sheets_.pages.size() < best->sheets.pages.size()) best = Candidate{std::move(sheets_), std::move(page_tile_)};
   }
+  sheets_ = std::move(best->sheets);
+  page_tile_ = std::move(best->tiles);
+}
+
+void Layouter::nest(const std::vector<Local>& locals) {
+  std::vector<NestShape> shapes(locals.size());
+  for (size_t i = 0; i < locals.size(); ++i) {
+    const Local& l = locals[i];
+    auto& parts = shapes[i].parts;
+    for (const auto& t : l.faces) parts.push_back({t[0], t[1], t[2]});
+    for (const Tab& t : l.tabs) parts.push_back(t.polygon);
+    for (const auto& box : l.extra_ink) parts.push_back({box.begin(), box.end()});
+    for (const Segment& s : l.leaders) parts.push_back({s.a, s.b});
+  }
+  NestOptions no;
+  no.gap = opt_.piece_gap;
+  const NestResult nested = nest_shapes(shapes, area_first_, area_other_, no);
+  std::vector<int> oversized;
+  for (size_t i = 0; i < locals.size(); ++i) {
+    const NestPlacement& at = nested.placements[i];
+    if (at.bin < 0) {
+      oversized.push_back(static_cast<int>(i));
+      continue;
+    }
+    while (static_cast<int>(sheets_.pages.size()) <= at.bin) {
+      sheets_.pages.push_back(new_page());
+      page_tile_.emplace_back();
+    }
+    Page& page = sheets_.pages[at.bin];
+    const size_t faces_before = page.faces.size(), tabs_before = page.tabs.size();
+    add_piece_to_page(page, locals[i], static_cast<int>(i), Pose{at.angle, at.offset, Vec2(0, 0)});
+    // Its box on the page, as the box packers state it: faces and tabs.
+    Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+    for (size_t k = faces_before; k < page.faces.size(); ++k)
+      for (const Vec2& p : page.faces[k]) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    for (size_t k = tabs_before; k < page.tabs.size(); ++k)
+      for (const Vec2& p : page.tabs[k].polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    sheets_.pieces[i].pages.push_back(at.bin);
+    sheets_.pieces[i].width = lo.x() <= hi.x() ? hi.x() - lo.x() : 0;
+    sheets_.pieces[i].height = lo.y() <= hi.y() ? hi.y() - lo.y() : 0;
+  }
+  if (sheets_.pages.empty()) {
+    sheets_.pages.push_back(new_page());
+    page_tile_.emplace_back();
+  }
+  for (int i : oversized) tile_piece(locals[i], i);
 }
 
 void Layouter::pack(const std::vector<Local>& locals, Packing packing) {
@@ -205,7 +280,7 @@ void Layouter::pack(const std::vector<Local>& locals, Packing packing) {
       sheets_.pages.push_back(new_page());
       page_tile_.emplace_back();
     }
-    add_piece_to_page(sheets_.pages[bin_index], l, i, *at, rotated);
+    add_piece_to_page(sheets_.pages[bin_index], l, i, box_pose(l, *at, rotated));
     sheets_.pieces[i].pages.push_back(bin_index);
     sheets_.pieces[i].width = rotated ? l.h : l.w;
     sheets_.pieces[i].height = rotated ? l.w : l.h;

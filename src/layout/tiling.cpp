@@ -36,7 +36,7 @@ void Layouter::tile_piece(const Local& l, int piece) {
       page.content = area;
       const Vec2 origin(area.x0 - i * (area.width() - ov), area.y0 - j * (area.height() - ov));
       Page full = new_page();
-      add_piece_to_page(full, l, piece, origin, rotated);
+      add_piece_to_page(full, l, piece, box_pose(l, origin, rotated));
       // Keep only what shows through this page's window.
       auto in_window = [&](const Vec2& lo, const Vec2& hi) {
         return hi.x() >= area.x0 && lo.x() <= area.x1 && hi.y() >= area.y0 && lo.y() <= area.y1;

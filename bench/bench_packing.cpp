@@ -1,0 +1,119 @@
+// Packing benchmark (a program, not a timed test): the same net laid out by each packer, at several sizes.
+//   bench_packing MODEL [--faces N] [--heights 100,200,400] [--runs R] [--tabu S] [--decimated OUT.obj]
+// The model is decimated to N faces (as `flowfold decimate --faces N`, features kept; default: no
+// decimation), unfolded once by the main job's policy (seeded, S seconds, default 10), then laid out A4 with
+// `--oversize split` at each height by the skyline, shelf and nesting packers and by the default (the fewest
+// pages of the three). Per packer: pages, paper use (faces and tabs over the pages' printable area) and
+// the layout's seconds (median of R runs, default 3). `--decimated` writes the decimated model, so that
+// other tools (bench/blender_paper_model.py) can lay out the very same faces.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "approx/policy.h"
+#include "layout/layout.h"
+#include "mesh/decimate.h"
+#include "mesh/obj_writer.h"
+#include "mesh/topology.h"
+#include "mesh/validate.h"
+
+using namespace flowfold;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double polygon_area(const std::vector<Vec2>& p) {
+  double a = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec2 &u = p[i], &v = p[(i + 1) % p.size()];
+    a += u.x() * v.y() - u.y() * v.x();
+  }
+  return std::abs(a) / 2;
+}
+
+/// Faces and tabs (the paper a piece takes) over the printable area of all pages.
+double paper_use(const Sheets& sheets, double margin) {
+  double ink = 0, printable = 0;
+  for (const Page& page : sheets.pages) {
+    for (const auto& f : page.faces) ink += polygon_area({f[0], f[1], f[2]});
+    for (const Tab& t : page.tabs) ink += polygon_area(t.polygon);
+    printable += (page.width - 2 * margin) * (page.height - 2 * margin);
+  }
+  return printable > 0 ? ink / printable : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model, decimated_out;
+  int faces = 0, runs = 3;
+  double tabu_s = 10;
+  std::vector<double> heights = {100, 200, 400};
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--faces") && i + 1 < argc) faces = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--tabu") && i + 1 < argc) tabu_s = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--decimated") && i + 1 < argc) decimated_out = argv[++i];
+    else if (!std::strcmp(argv[i], "--heights") && i + 1 < argc) {
+      heights.clear();
+      std::stringstream list(argv[++i]);
+      for (std::string h; std::getline(list, h, ',');) heights.push_back(std::stod(h));
+    } else model = argv[i];
+  }
+  if (model.empty()) {
+    std::fprintf(stderr, "usage: bench_packing MODEL [--faces N] [--heights 100,200,400] [--runs R] [--tabu S]\n");
+    return 2;
+  }
+  try {
+    Mesh mesh = load_valid_mesh(model);
+    if (faces > 0 && faces < mesh.num_faces()) {
+      DecimateOptions d;
+      d.target_faces = faces;
+      d.keep_features = true;
+      d.best_effort = true;
+      mesh = decimate_mesh(mesh, d);
+    }
+    if (!decimated_out.empty()) write_obj(decimated_out, mesh);
+    const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+    UnfoldPolicyOptions po;
+    po.tabu.time_limit = tabu_s;
+    const double t0 = now();
+    const UnfoldOutcome unfolded = unfold_mesh(mesh, topo, po);
+    std::printf("%s: %d faces, %zu pieces, unfolded in %.1f s\n", model.c_str(), mesh.num_faces(),
+                unfolded.net.pieces.size(), now() - t0);
+    const std::pair<Packing, const char*> packers[] = {
+        {Packing::Skyline, "skyline"}, {Packing::Shelf, "shelf"}, {Packing::Nest, "nest"}, {Packing::Fewest, "default"}};
+    for (const double height : heights) {
+      std::printf("  height %4.0f mm:", height);
+      for (const auto& [packing, name] : packers) {
+        LayoutOptions o;
+        o.size_mode = SizeMode::Height;
+        o.size = height;
+        o.oversize = Oversize::Split;
+        o.packing = packing;
+        std::vector<double> seconds;
+        Sheets sheets;
+        for (int r = 0; r < runs; ++r) {
+          const double a = now();
+          sheets = layout_sheets(mesh, unfolded.net, o);
+          seconds.push_back(now() - a);
+        }
+        std::sort(seconds.begin(), seconds.end());
+        std::printf("  %s %zu pages %.0f%% %.2f s (%zu parts);", name, sheets.pages.size(),
+                    100 * paper_use(sheets, o.margin), seconds[seconds.size() / 2], sheets.pieces.size());
+      }
+      std::printf("\n");
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_packing: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

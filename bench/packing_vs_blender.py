@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Pages and paper use of flowfold's packers against Blender's Export Paper Model, same faces, same size.
+
+    python3 bench/packing_vs_blender.py BUILD_DIR MODELS_DIR [OUT_DIR]
+
+For each model (decimated as listed, the file written by bench_packing so both tools get the very same
+faces), bench_packing lays out one net at 100, 200 and 400 mm with every packer; Blender (if installed)
+unfolds and exports the same OBJ at each height (bench/blender_paper_model.py). Prints a Markdown table.
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+build, models = sys.argv[1], sys.argv[2]
+out = sys.argv[3] if len(sys.argv) > 3 else "packing-bench"
+os.makedirs(out, exist_ok=True)
+here = os.path.dirname(os.path.abspath(__file__))
+assimp = os.path.join(models, "assimp-testmodels/root/usr/share/assimp/models")
+CASES = [  # (name, path, faces)
+    ("spider", os.path.join(assimp, "STL/Spider_binary.stl"), 700),
+    ("bunny", os.path.join(models, "bunny/bunny.obj"), 1000),
+    ("Wuson", os.path.join(assimp, "OFF/Wuson.off"), 1000),
+    ("icosphere", os.path.join(here, "../examples/icosphere.obj"), 0),
+]
+HEIGHTS = [100, 200, 400]
+
+print("| model, height | skyline | shelf | nest | default | Blender |")
+print("| --- | --- | --- | --- | --- | --- |")
+for name, path, faces in CASES:
+    if not os.path.exists(path):
+        print("| %s | missing: %s |" % (name, path))
+        continue
+    obj = os.path.join(out, name + ".obj")
+    cmd = [os.path.join(build, "bench/bench_packing"), path, "--decimated", obj, "--runs", "3",
+           "--heights", ",".join(map(str, HEIGHTS))]
+    if faces:
+        cmd += ["--faces", str(faces)]
+    text = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    rows = [l for l in text.splitlines() if "height" in l]
+    for height, row in zip(HEIGHTS, rows):
+        cells = []
+        for packer in ("skyline", "shelf", "nest", "default"):
+            m = re.search(packer + r" (\d+) pages (\d+)% ([0-9.]+) s \((\d+) parts\)", row)
+            cells.append("%s p, %s %%, %s s" % (m.group(1), m.group(2), m.group(3)))
+        blender = "not installed"
+        if shutil.which("blender"):
+            pdf = os.path.join(out, "%s-%d-blender.pdf" % (name, height))
+            b = subprocess.run(["blender", "--background", "--factory-startup", "--python",
+                                os.path.join(here, "blender_paper_model.py"), "--", obj, str(height), pdf],
+                               capture_output=True, text=True).stdout
+            m = re.search(r"islands (\d+) pages (\d+) seconds ([0-9.]+)", b)
+            f = re.search(r"failed: (.*)", b)
+            blender = ("%s p (%s islands), %s s" % (m.group(2), m.group(1), m.group(3)) if m else
+                       "fails: " + (f.group(1)[:60] if f else "?"))
+        parts = re.search(r"default \d+ pages \d+% [0-9.]+ s \((\d+) parts\)", row).group(1)
+        print("| %s %d faces, %d mm (%s parts) | %s | %s |" % (name, faces or 0, height, parts, " | ".join(cells),
+                                                           blender), flush=True)

@@ -1,0 +1,299 @@
+#include "layout/nesting.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <optional>
+
+#include "core/error.h"
+
+namespace flowfold {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kClosedAfter = 8;  // a page that found no spot for this many shapes in a row takes no more
+
+struct Span {
+  int a, b;  // cells [a, b) of one row
+};
+
+/// A shape turned by `angle`, on the grid: `body` its ink cells, `grown` those grown by the gap (square
+/// neighbourhood of g cells, so two bodies g cells apart are at least g · cell mm apart).
+struct Raster {
+  double angle = 0;
+  Vec2 min = Vec2(0, 0);  // of the turned ink: cell (0, 0) starts there
+  int w = 0, h = 0, g = 0;
+  std::vector<std::vector<Span>> body;   // rows 0 .. h-1
+  std::vector<std::vector<Span>> grown;  // rows -g .. h+g-1, stored at r + g; columns relative to the body
+  long cells = 0;
+  int widest_span = 0;  // the longest run of body cells in a row: a page needs a free run that long
+  int solid_square = 0; // the side of the largest square of body cells: a page needs a free square that large
+};
+
+/// The side of the largest square of set cells in a w × h bitmap (row-major), by the classic recurrence.
+int largest_square(const std::vector<uint8_t>& set, int w, int h) {
+  std::vector<int> prev(w + 1, 0), cur(w + 1, 0);
+  int best = 0;
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      cur[i + 1] = set[static_cast<size_t>(j) * w + i] ? 1 + std::min({prev[i], prev[i + 1], cur[i]}) : 0;
+      best = std::max(best, cur[i + 1]);
+    }
+    std::swap(prev, cur);
+  }
+  return best;
+}
+
+Vec2 turned(const Vec2& p, double c, double s) { return Vec2(c * p.x() - s * p.y(), s * p.x() + c * p.y()); }
+
+/// Marks every cell of `bits` (w × h, row-major) that a convex polygon touches: per row of cells, the polygon's
+/// x extent within the row's band (its corners inside the band and its edges' crossings of the band's borders).
+void rasterise_convex(const std::vector<Vec2>& poly, double cell, int w, int h, std::vector<uint8_t>& bits) {
+  if (poly.empty()) return;
+  double ymin = INFINITY, ymax = -INFINITY;
+  for (const Vec2& p : poly) ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
+  const int j0 = std::clamp(static_cast<int>(std::floor(ymin / cell)), 0, h - 1);
+  const int j1 = std::clamp(static_cast<int>(std::floor(ymax / cell)), 0, h - 1);
+  const size_t n = poly.size();
+  for (int j = j0; j <= j1; ++j) {
+    const double y0 = j * cell, y1 = (j + 1) * cell;
+    double xmin = INFINITY, xmax = -INFINITY;
+    auto take = [&](double x) { xmin = std::min(xmin, x), xmax = std::max(xmax, x); };
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2& p = poly[i];
+      const Vec2& q = poly[(i + 1) % n];
+      if (p.y() >= y0 && p.y() <= y1) take(p.x());
+      for (const double y : {y0, y1})
+        if ((p.y() - y) * (q.y() - y) < 0) take(p.x() + (q.x() - p.x()) * (y - p.y()) / (q.y() - p.y()));
+    }
+    if (!(xmin <= xmax)) continue;
+    const int i0 = std::clamp(static_cast<int>(std::floor(xmin / cell)), 0, w - 1);
+    const int i1 = std::clamp(static_cast<int>(std::floor(xmax / cell)), 0, w - 1);
+    std::fill(bits.begin() + static_cast<long>(j) * w + i0, bits.begin() + static_cast<long>(j) * w + i1 + 1, 1);
+  }
+}
+
+std::vector<Span> spans_of_row(const uint8_t* row, int w, int shift) {
+  std::vector<Span> out;
+  for (int i = 0; i < w;) {
+    if (!row[i]) {
+      ++i;
+      continue;
+    }
+    int k = i;
+    while (k < w && row[k]) ++k;
+    out.push_back({i + shift, k + shift});
+    i = k;
+  }
+  return out;
+}
+
+Raster rasterise(const NestShape& shape, double angle, double cell, int g) {
+  Raster r;
+  r.angle = angle;
+  r.g = g;
+  const double c = std::cos(angle), s = std::sin(angle);
+  std::vector<std::vector<Vec2>> parts;
+  Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (const auto& part : shape.parts) {
+    std::vector<Vec2>& t = parts.emplace_back();
+    for (const Vec2& p : part) {
+      t.push_back(turned(p, c, s));
+      lo = lo.cwiseMin(t.back()), hi = hi.cwiseMax(t.back());
+    }
+  }
+  if (!(lo.x() <= hi.x())) return r;  // no ink
+  r.min = lo;
+  r.w = static_cast<int>(std::floor((hi.x() - lo.x()) / cell)) + 1;
+  r.h = static_cast<int>(std::floor((hi.y() - lo.y()) / cell)) + 1;
+  std::vector<uint8_t> bits(static_cast<size_t>(r.w) * r.h, 0);
+  for (auto& part : parts) {
+    for (Vec2& p : part) p -= lo;
+    rasterise_convex(part, cell, r.w, r.h, bits);
+  }
+  for (int j = 0; j < r.h; ++j) {
+    r.body.push_back(spans_of_row(&bits[static_cast<size_t>(j) * r.w], r.w, 0));
+    for (const Span& sp : r.body.back()) r.cells += sp.b - sp.a, r.widest_span = std::max(r.widest_span, sp.b - sp.a);
+  }
+  r.solid_square = largest_square(bits, r.w, r.h);
+  // Grown: a sliding count over 2g + 1 rows gives the columns inked near each row; their runs widened by g.
+  std::vector<int> column_count(r.w, 0);
+  for (int j = -g; j < r.h + g; ++j) {
+    if (j + g < r.h)
+      for (int i = 0; i < r.w; ++i) column_count[i] += bits[static_cast<size_t>(j + g) * r.w + i];
+    if (j - g - 1 >= 0)
+      for (int i = 0; i < r.w; ++i) column_count[i] -= bits[static_cast<size_t>(j - g - 1) * r.w + i];
+    std::vector<Span>& row = r.grown.emplace_back();
+    for (int i = 0; i < r.w;) {
+      if (!column_count[i]) {
+        ++i;
+        continue;
+      }
+      int k = i;
+      while (k < r.w && column_count[k]) ++k;
+      if (!row.empty() && row.back().b >= i - g) row.back().b = k + g;  // runs that meet once widened
+      else row.push_back({i - g, k + g});
+      i = k;
+    }
+  }
+  return r;
+}
+
+/// One page's grid: occupied cells and, per cell, how many free cells run from it to the right.
+struct Bin {
+  Rect area;
+  int W = 0, H = 0;
+  std::vector<uint8_t> occupied;
+  std::vector<int> free_run;
+  std::vector<int> longest_run;  // per row
+  long free_cells = 0;
+  int rejected_in_a_row = 0;     // shapes that found no spot here since the last one placed
+  int free_square = 0;           // side of the largest square of free cells
+
+  Bin(const Rect& a, double cell) : area(a) {
+    W = static_cast<int>(std::floor(a.width() / cell + 1e-9));
+    H = static_cast<int>(std::floor(a.height() / cell + 1e-9));
+    occupied.assign(static_cast<size_t>(W) * H, 0);
+    free_run.resize(occupied.size());
+    longest_run.resize(H);
+    for (int y = 0; y < H; ++y) update_row(y);
+    free_cells = static_cast<long>(W) * H;
+    free_square = std::min(W, H);
+  }
+  void update_row(int y) {
+    int run = 0, longest = 0;
+    for (int x = W - 1; x >= 0; --x) {
+      const size_t k = static_cast<size_t>(y) * W + x;
+      run = occupied[k] ? 0 : run + 1;
+      free_run[k] = run;
+      longest = std::max(longest, run);
+    }
+    longest_run[y] = longest;
+  }
+  int longest_free_run() const { return H > 0 ? *std::max_element(longest_run.begin(), longest_run.end()) : 0; }
+  /// Whether `r` placed with its cell (0, 0) at (cx, cy) keeps its grown cells off every occupied cell; if
+  /// not, `next_cx` is the first column where the blocking cell is out of the way. `hint` is the row that
+  /// blocked last time, tried first (neighbouring spots are mostly blocked by the same row).
+  bool fits(const Raster& r, int cx, int cy, int& next_cx, int& hint) const {
+    const int rows = static_cast<int>(r.grown.size());
+    for (int n = 0; n < rows; ++n) {
+      const int k = (hint + n) % rows;
+      const int y = cy + k - r.g;
+      if (y < 0 || y >= H) continue;
+      const int* run = &free_run[static_cast<size_t>(y) * W];
+      for (const Span& sp : r.grown[k]) {
+        const int a = std::max(0, cx + sp.a), b = std::min(W, cx + sp.b);
+        if (a >= b || run[a] >= b - a) continue;
+        next_cx = a + run[a] - sp.a + 1;  // past the first occupied cell of this span
+        hint = k;
+        return false;
+      }
+    }
+    return true;
+  }
+  /// The first spot (topmost, then leftmost) for `r` whose bottom row ends no lower than `bottom_limit`.
+  std::optional<std::pair<int, int>> find(const Raster& r, int bottom_limit) const {
+    int hint = 0;
+    for (int cy = 0; cy + r.h <= H && cy + r.h <= bottom_limit; ++cy)
+      for (int cx = 0, next = 0; cx + r.w <= W; cx = next) {
+        if (fits(r, cx, cy, next, hint)) return std::make_pair(cx, cy);
+      }
+    return std::nullopt;
+  }
+  void occupy(const Raster& r, int cx, int cy) {
+    for (int j = 0; j < r.h; ++j) {
+      const int y = cy + j;
+      for (const Span& sp : r.body[j])
+        for (int x = cx + sp.a; x < cx + sp.b; ++x) {
+          uint8_t& o = occupied[static_cast<size_t>(y) * W + x];
+          free_cells -= !o;
+          o = 1;
+        }
+      update_row(y);
+    }
+    std::vector<uint8_t> free(occupied.size());
+    for (size_t k = 0; k < occupied.size(); ++k) free[k] = !occupied[k];
+    free_square = largest_square(free, W, H);
+  }
+};
+
+}  // namespace
+
+NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, const Rect& other,
+                       const NestOptions& opt) {
+  if (!(opt.cell > 0 && std::isfinite(opt.cell))) throw UsageError("nesting: the cell size must be positive");
+  if (!(opt.gap >= 0 && std::isfinite(opt.gap))) throw UsageError("nesting: the gap must not be negative");
+  if (!(std::min({first.width(), first.height(), other.width(), other.height()}) >= opt.cell))
+    throw UsageError("nesting: a page area is smaller than one cell");
+  const int turns = std::max(1, opt.rotations);
+  const int g = static_cast<int>(std::ceil(opt.gap / opt.cell - 1e-9));
+
+  std::vector<std::vector<Raster>> rasters(shapes.size());
+  for (size_t i = 0; i < shapes.size(); ++i)
+    for (int k = 0; k < turns; ++k) rasters[i].push_back(rasterise(shapes[i], 2 * kPi * k / turns, opt.cell, g));
+  std::vector<int> order(shapes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return rasters[a][0].cells > rasters[b][0].cells; });
+
+  NestResult result;
+  result.placements.resize(shapes.size());
+  std::vector<Bin> bins;
+  bins.emplace_back(first, opt.cell);
+  const Bin empty_other(other, opt.cell);
+  auto fits_empty = [&](const Raster& r) { return r.w <= empty_other.W && r.h <= empty_other.H; };
+  for (const int i : order) {
+    NestPlacement& out = result.placements[i];
+    if (rasters[i][0].cells == 0) {  // nothing to draw: anywhere on page 0
+      out = {0, 0, Vec2(first.x0, first.y0)};
+      continue;
+    }
+    bool placed = false;
+    for (size_t b = 0; b <= bins.size() && !placed; ++b) {
+      const bool fresh = b == bins.size();
+      if (fresh) {
+        // A new page, if the shape fits an empty one in some turn.
+        if (std::none_of(rasters[i].begin(), rasters[i].end(), fits_empty)) break;
+        bins.emplace_back(other, opt.cell);
+      }
+      Bin& bin = bins[b];
+      // Quick refusals: a page with less free area, or no free run as long as the shape's widest row in
+      // its narrowest turn, or no free square as large as the shape's solid one, or a page that refused the last kClosedAfter shapes (it is full: with hundreds of
+      // pages, scanning every one for every shape made a 600-piece layout take minutes).
+      if (bin.rejected_in_a_row >= kClosedAfter || bin.free_cells < rasters[i][0].cells) continue;
+      int narrowest = INT32_MAX, smallest_square = INT32_MAX;
+      for (const Raster& r : rasters[i])
+        narrowest = std::min(narrowest, r.widest_span), smallest_square = std::min(smallest_square, r.solid_square);
+      if (bin.longest_free_run() < narrowest || bin.free_square < smallest_square) continue;
+      std::optional<std::pair<int, int>> best;
+      // The turn that reaches least far down the page, then the leftmost (a triangle turned into the
+      // hypotenuse of the one before, rather than beside it).
+      int best_turn = 0, best_bottom = bin.H;
+      for (int k = 0; k < turns; ++k) {
+        const Raster& r = rasters[i][k];
+        const auto spot = bin.find(r, best_bottom);
+        if (!spot) continue;
+        const int bottom = spot->second + r.h;
+        if (!best || bottom < best_bottom || (bottom == best_bottom && spot->first < best->first))
+          best = spot, best_turn = k, best_bottom = bottom;
+      }
+      if (!best) {
+        if (fresh) break;  // it fits no page after all
+        ++bin.rejected_in_a_row;
+        continue;
+      }
+      bin.rejected_in_a_row = 0;
+      const Raster& r = rasters[i][best_turn];
+      bin.occupy(r, best->first, best->second);
+      out.bin = static_cast<int>(b);
+      out.angle = r.angle;
+      out.offset = Vec2(bin.area.x0 + opt.cell * best->first, bin.area.y0 + opt.cell * best->second) - r.min;
+      placed = true;
+    }
+  }
+  result.bins = static_cast<int>(bins.size());
+  return result;
+}
+
+}  // namespace flowfold

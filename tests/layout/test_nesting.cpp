@@ -1,0 +1,163 @@
+// Nesting by outlines (layout/nesting.h) on its own data: random convex parts, concave shapes, long sticks.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/random.h"
+#include "layout/geometry2d.h"
+#include "layout/nesting.h"
+
+using namespace flowfold;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<Vec2> rect(double x0, double y0, double x1, double y1) {
+  return {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
+}
+
+std::vector<Vec2> placed(const std::vector<Vec2>& part, const NestPlacement& p) {
+  const double c = std::cos(p.angle), s = std::sin(p.angle);
+  std::vector<Vec2> out;
+  for (const Vec2& q : part) out.push_back(Vec2(c * q.x() - s * q.y(), s * q.x() + c * q.y()) + p.offset);
+  return out;
+}
+
+double point_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+/// Distance between two convex polygons (0 when they overlap).
+double convex_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+  if (convex_overlap(p, q, 0)) return 0;
+  double d = INFINITY;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = 0; j < q.size(); ++j) {
+      const Vec2 &a = p[i], &b = p[(i + 1) % p.size()], &c = q[j], &e = q[(j + 1) % q.size()];
+      d = std::min({d, point_segment(a, c, e), point_segment(b, c, e), point_segment(c, a, b), point_segment(e, a, b)});
+    }
+  return d;
+}
+
+/// Every part of every placed shape inside its page's area, and parts of different shapes at least `gap` apart.
+void check_nesting(const std::vector<NestShape>& shapes, const NestResult& r, const Rect& first, const Rect& other,
+                   double gap) {
+  REQUIRE(r.placements.size() == shapes.size());
+  std::vector<std::vector<std::vector<Vec2>>> ink(shapes.size());
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const NestPlacement& p = r.placements[i];
+    REQUIRE(p.bin >= 0);
+    REQUIRE(p.bin < r.bins);
+    const Rect& area = p.bin == 0 ? first : other;
+    for (const auto& part : shapes[i].parts) {
+      ink[i].push_back(placed(part, p));
+      for (const Vec2& v : ink[i].back()) {
+        CHECK(v.x() >= area.x0 - 1e-9);
+        CHECK(v.x() <= area.x1 + 1e-9);
+        CHECK(v.y() >= area.y0 - 1e-9);
+        CHECK(v.y() <= area.y1 + 1e-9);
+      }
+    }
+  }
+  double closest = INFINITY;
+  for (size_t i = 0; i < shapes.size(); ++i)
+    for (size_t j = i + 1; j < shapes.size(); ++j)
+      if (r.placements[i].bin == r.placements[j].bin)
+        for (const auto& a : ink[i])
+          for (const auto& b : ink[j]) closest = std::min(closest, convex_distance(a, b));
+  CHECK(closest >= gap - 1e-9);
+}
+
+double total_area(const std::vector<NestShape>& shapes) {
+  double a = 0;
+  for (const NestShape& s : shapes)
+    for (const auto& part : s.parts)
+      for (size_t i = 0; i < part.size(); ++i) a += 0.5 * cross2(Vec2(0, 0), part[i], part[(i + 1) % part.size()]);
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("nesting random convex shapes: all ink inside the pages, shapes at least the gap apart, deterministic") {
+  Rng rng(7);
+  auto uniform = [&](double a, double b) { return a + (b - a) * rng.uniform(); };
+  const Rect first{10, 40, 200, 281}, other{10, 10, 200, 281};
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<NestShape> shapes;
+    const int n = 5 + trial * 6;
+    for (int i = 0; i < n; ++i) {
+      NestShape s;
+      // Two to four triangles fanned around a centre: a star-like, often concave shape.
+      const Vec2 c(uniform(0, 50), uniform(0, 50));
+      const int arms = 2 + static_cast<int>(uniform(0, 3));
+      for (int k = 0; k < arms; ++k) {
+        const double t = uniform(0, 2 * kPi), len = uniform(10, 70);
+        const Vec2 tip = c + len * Vec2(std::cos(t), std::sin(t));
+        const Vec2 side = 5 * Vec2(-std::sin(t), std::cos(t));
+        s.parts.push_back({c - side, tip, c + side});
+      }
+      shapes.push_back(s);
+    }
+    const NestOptions opt{3, 0.5, 8};
+    const NestResult r = nest_shapes(shapes, first, other, opt);
+    CAPTURE(trial);
+    check_nesting(shapes, r, first, other, opt.gap);
+    const NestResult again = nest_shapes(shapes, first, other, opt);
+    for (size_t i = 0; i < shapes.size(); ++i) {
+      CHECK(again.placements[i].bin == r.placements[i].bin);
+      CHECK(again.placements[i].offset == r.placements[i].offset);
+      CHECK(again.placements[i].angle == r.placements[i].angle);
+    }
+  }
+}
+
+TEST_CASE("nesting puts a small piece into a large piece's concavity") {
+  // A U of 120 × 120 mm with a 60 × 80 mm notch open at the top, and a 40 × 40 square: on a 130 × 130 page
+  // no box packer fits both; nesting puts the square inside the U.
+  NestShape u;
+  u.parts = {rect(0, 0, 30, 120), rect(90, 0, 120, 120), rect(0, 80, 120, 120)};
+  NestShape square;
+  square.parts = {rect(0, 0, 40, 40)};
+  const Rect page{0, 0, 130, 130};
+  const NestResult r = nest_shapes({u, square}, page, page, {3, 0.5, 4});
+  check_nesting({u, square}, r, page, page, 3);
+  CHECK(r.bins == 1);
+  CHECK(r.placements[1].bin == 0);
+}
+
+TEST_CASE("nesting turns a stick that only fits diagonally, and reports what fits no page") {
+  NestShape stick;
+  stick.parts = {rect(0, 0, 125, 4)};  // longer than the 100 mm square's side, shorter than its diagonal
+  NestShape huge;
+  huge.parts = {rect(0, 0, 150, 150)};
+  const Rect page{0, 0, 100, 100};
+  const NestResult r = nest_shapes({stick, huge}, page, page, {3, 0.5, 8});
+  CHECK(r.placements[0].bin == 0);
+  CHECK(std::abs(std::remainder(r.placements[0].angle, kPi / 2)) == doctest::Approx(kPi / 4));
+  check_nesting({stick}, NestResult{{r.placements[0]}, r.bins}, page, page, 3);
+  CHECK(r.placements[1].bin == -1);
+}
+
+TEST_CASE("nesting fills pages: triangles of a strip pair up, page area used well beyond their boxes") {
+  // 60 right triangles 40 × 40 mm: their boxes cover 1 600 mm² each, the triangles half that; pairs turned
+  // against each other fill a box each. A 190 × 270 page holds 4 × 6 = 24 boxes, so boxes need 3 pages.
+  std::vector<NestShape> shapes(60);
+  for (NestShape& s : shapes) s.parts = {{Vec2(0, 0), Vec2(40, 0), Vec2(0, 40)}};
+  const Rect page{0, 0, 190, 270};
+  const NestResult r = nest_shapes(shapes, page, page, {2, 0.5, 8});
+  check_nesting(shapes, r, page, page, 2);
+  CHECK(r.bins <= 2);
+  CHECK(total_area(shapes) / (r.bins * page.width() * page.height()) > 0.45);
+}
+
+TEST_CASE("nesting refuses a cell or gap that makes no sense") {
+  const Rect page{0, 0, 100, 100};
+  CHECK_THROWS(nest_shapes({}, page, page, {3, 0, 8}));
+  CHECK_THROWS(nest_shapes({}, page, page, {-1, 0.5, 8}));
+  CHECK_THROWS(nest_shapes({}, Rect{0, 0, 0.1, 100}, page, {3, 0.5, 8}));
+  CHECK(nest_shapes({}, page, page).bins == 1);
+}
