@@ -36,6 +36,9 @@ try:
     bpy.ops.mesh.select_all(action="SELECT")
     bpy.ops.mesh.unfold()
     bpy.ops.object.mode_set(mode="OBJECT")
+    settings = bpy.context.scene.paper_model
+    settings.use_auto_scale = False  # else the add-on picks its own scale to fit the largest island
+    settings.scale = 100
     result = bpy.ops.export_mesh.paper_model(filepath=out, page_size_preset="A4", output_margin=0.01,
                                              sticker_width=0.005, file_format="PDF", scale=100)
     islands = len(obj.data.paper_island_list)

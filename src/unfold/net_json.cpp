@@ -90,8 +90,9 @@ std::string net_to_json(const Mesh& mesh, const Net& net) {
     out += "[";
     for (size_t p = 0; p < it.value().size(); ++p) {
       out += p ? ",\n  {\"faces\": [\n" : "\n  {\"faces\": [\n";
-      const Json& faces = it.value()[p]["faces"];
-      for (size_t i = 0; i < faces.size(); ++i) out += "   " + faces[i].dump() + (i + 1 < faces.size() ? ",\n" : "\n");
+      const Json& piece_faces = it.value()[p]["faces"];
+      for (size_t i = 0; i < piece_faces.size(); ++i)
+        out += "   " + piece_faces[i].dump() + (i + 1 < piece_faces.size() ? ",\n" : "\n");
       out += "  ]}";
     }
     out += "\n ]";
