@@ -51,8 +51,8 @@ TEST_CASE("CCF0/1/2, cMCF and IIF turn elongated and bumpy genus-0 meshes into n
       if (kind == FlowKind::kIif && m == &elongated) continue;  // IIF rounds bumps, stretches out slowly
       const ScheduleResult r = run(kind, *m);
       const double spread = test::radial_spread(r.history.positions.back(), m->faces);
-      INFO(flow_name(kind), (m == &bumpy ? " bumpy" : " elongated"), " steps ", r.history.steps(), " stop ",
-           schedule_stop_name(r.stop), " spread ", spread);
+      INFO(std::string(flow_name(kind)), (m == &bumpy ? " bumpy" : " elongated"), " steps ", r.history.steps(), " stop ",
+           std::string(schedule_stop_name(r.stop)), " spread ", spread);
       CHECK(spread < 0.05);
       // The energy (Willmore) falls overall and the input's area is kept.
       CHECK(r.history.energy.back() < r.history.energy.front());
@@ -73,7 +73,7 @@ TEST_CASE("CCF steps stay conformal, far more than cMCF's intermediate steps") {
   const double cmcf = worst_mean_distortion(FlowKind::kCmcf);
   for (FlowKind kind : {FlowKind::kCcf0, FlowKind::kCcf1, FlowKind::kCcf2}) {
     const double ccf = worst_mean_distortion(kind);
-    INFO(flow_name(kind), " worst mean distortion ", ccf, " cMCF ", cmcf);
+    INFO(std::string(flow_name(kind)), " worst mean distortion ", ccf, " cMCF ", cmcf);
     CHECK(ccf < 1.05);
     CHECK(ccf - 1.0 < 0.5 * (cmcf - 1.0));
   }
@@ -121,7 +121,7 @@ TEST_CASE("no NaN or Inf on hard meshes: spikes, slivers, a cube, 20 000 faces")
   for (const auto& [name, m] : hard) {
     for (FlowKind kind : all_flows()) {
       const ScheduleResult r = run(kind, m, 30, 1e-3);
-      INFO(name, " ", flow_name(kind), " steps ", r.history.steps(), " stop ", schedule_stop_name(r.stop), " ",
+      INFO(name, " ", std::string(flow_name(kind)), " steps ", r.history.steps(), " stop ", std::string(schedule_stop_name(r.stop)), " ",
            r.detail);
       CHECK(all_finite(r.history));
       CHECK(r.history.positions.size() == r.history.energy.size());
@@ -132,7 +132,7 @@ TEST_CASE("no NaN or Inf on hard meshes: spikes, slivers, a cube, 20 000 faces")
   // One CCF stands for the three (they share the spin transformation); a few steps each keep this fast.
   for (FlowKind kind : {FlowKind::kCcf2, FlowKind::kCmcf, FlowKind::kIif, FlowKind::kEnaf, FlowKind::kAef}) {
     const ScheduleResult r = run(kind, big, kind == FlowKind::kCcf2 ? 1 : 3, 1e-3);  // ASan runs this too
-    INFO(flow_name(kind), " stop ", schedule_stop_name(r.stop), " ", r.detail);
+    INFO(std::string(flow_name(kind)), " stop ", std::string(schedule_stop_name(r.stop)), " ", r.detail);
     CHECK(r.history.steps() > 0);
     CHECK(all_finite(r.history));
   }
@@ -161,7 +161,7 @@ TEST_CASE("no NaN or Inf on the example models") {
       ScheduleOptions options;
       options.max_steps = 12;
       const ScheduleResult r = run_schedule(*flow, m.positions, m.faces, options);
-      INFO(entry.path().filename().string(), " ", flow_name(kind));
+      INFO(entry.path().filename().string(), " ", std::string(flow_name(kind)));
       CHECK(all_finite(r.history));
       ++tried;
     }
