@@ -31,13 +31,14 @@ struct Raster {
   int solid_square = 0; // the side of the largest square of body cells: a page needs a free square that large
 };
 
-/// The side of the largest square of set cells in a w × h bitmap (row-major), by the classic recurrence.
-int largest_square(const std::vector<uint8_t>& set, int w, int h) {
+/// The side of the largest square of cells equal to `value` in a w × h bitmap (row-major), by the classic
+/// recurrence.
+int largest_square(const std::vector<uint8_t>& cells, int w, int h, uint8_t value) {
   std::vector<int> prev(w + 1, 0), cur(w + 1, 0);
   int best = 0;
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
-      cur[i + 1] = set[static_cast<size_t>(j) * w + i] ? 1 + std::min({prev[i], prev[i + 1], cur[i]}) : 0;
+      cur[i + 1] = cells[static_cast<size_t>(j) * w + i] == value ? 1 + std::min({prev[i], prev[i + 1], cur[i]}) : 0;
       best = std::max(best, cur[i + 1]);
     }
     std::swap(prev, cur);
@@ -74,7 +75,7 @@ void rasterise_convex(const std::vector<Vec2>& poly, double cell, int w, int h, 
   }
 }
 
-std::vector<Span> spans_of_row(const uint8_t* row, int w, int shift) {
+std::vector<Span> spans_of_row(const uint8_t* row, int w) {
   std::vector<Span> out;
   for (int i = 0; i < w;) {
     if (!row[i]) {
@@ -83,7 +84,7 @@ std::vector<Span> spans_of_row(const uint8_t* row, int w, int shift) {
     }
     int k = i;
     while (k < w && row[k]) ++k;
-    out.push_back({i + shift, k + shift});
+    out.push_back({i, k});
     i = k;
   }
   return out;
@@ -113,10 +114,10 @@ Raster rasterise(const NestShape& shape, double angle, double cell, int g) {
     rasterise_convex(part, cell, r.w, r.h, bits);
   }
   for (int j = 0; j < r.h; ++j) {
-    r.body.push_back(spans_of_row(&bits[static_cast<size_t>(j) * r.w], r.w, 0));
+    r.body.push_back(spans_of_row(&bits[static_cast<size_t>(j) * r.w], r.w));
     for (const Span& sp : r.body.back()) r.cells += sp.b - sp.a, r.widest_span = std::max(r.widest_span, sp.b - sp.a);
   }
-  r.solid_square = largest_square(bits, r.w, r.h);
+  r.solid_square = largest_square(bits, r.w, r.h, 1);
   // Grown: a sliding count over 2g + 1 rows gives the columns inked near each row; their runs widened by g.
   std::vector<int> column_count(r.w, 0);
   for (int j = -g; j < r.h + g; ++j) {
@@ -212,9 +213,7 @@ struct Bin {
         }
       update_row(y);
     }
-    std::vector<uint8_t> free(occupied.size());
-    for (size_t k = 0; k < occupied.size(); ++k) free[k] = !occupied[k];
-    free_square = largest_square(free, W, H);
+    free_square = largest_square(occupied, W, H, 0);
   }
 };
 
