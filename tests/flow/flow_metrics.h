@@ -11,26 +11,6 @@
 
 namespace flowfold::test {
 
-/// (max − min) of the vertex distances from the area-weighted centroid, relative to their mean.
-inline double radial_spread(const std::vector<Vec3>& p, const std::vector<Triangle>& faces) {
-  Vec3 c = Vec3::Zero();
-  double area = 0.0;
-  for (const Triangle& t : faces) {
-    const double a = face_area(p, t);
-    c += a * (p[t[0]] + p[t[1]] + p[t[2]]) / 3.0;
-    area += a;
-  }
-  c /= area;
-  double lo = std::numeric_limits<double>::infinity(), hi = 0.0, sum = 0.0;
-  for (const Vec3& x : p) {
-    const double r = (x - c).norm();
-    lo = std::min(lo, r);
-    hi = std::max(hi, r);
-    sum += r;
-  }
-  return (hi - lo) / (sum / static_cast<double>(p.size()));
-}
-
 inline double mean_distortion(const std::vector<Vec3>& from, const std::vector<Vec3>& to,
                               const std::vector<Triangle>& faces) {
   const std::vector<double> q = quasi_conformal_distortions(from, to, faces);

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "flow/flow.h"
 #include "flow/schedule.h"
+#include "flow/shape_measures.h"
 #include "flow_meshes.h"
 #include "flow_metrics.h"
 #include "mesh/generators.h"
@@ -44,13 +45,13 @@ bool all_finite(const FlowHistory& h) {
 TEST_CASE("CCF0/1/2, cMCF and IIF turn elongated and bumpy genus-0 meshes into near-spheres") {
   const Mesh elongated = make_ellipsoid(3, 1.8, 1.0, 0.8);
   const Mesh bumpy = test::make_bumpy_sphere(3);
-  REQUIRE(test::radial_spread(elongated.positions, elongated.faces) > 0.5);
-  REQUIRE(test::radial_spread(bumpy.positions, bumpy.faces) > 0.3);
+  REQUIRE(sphericity(elongated.positions, elongated.faces) > 0.5);
+  REQUIRE(sphericity(bumpy.positions, bumpy.faces) > 0.3);
   for (FlowKind kind : {FlowKind::kCcf0, FlowKind::kCcf1, FlowKind::kCcf2, FlowKind::kCmcf, FlowKind::kIif}) {
     for (const Mesh* m : {&elongated, &bumpy}) {
       if (kind == FlowKind::kIif && m == &elongated) continue;  // IIF rounds bumps, stretches out slowly
       const ScheduleResult r = run(kind, *m);
-      const double spread = test::radial_spread(r.history.positions.back(), m->faces);
+      const double spread = sphericity(r.history.positions.back(), m->faces);
       INFO(std::string(flow_name(kind)), (m == &bumpy ? " bumpy" : " elongated"), " steps ", r.history.steps(), " stop ",
            std::string(schedule_stop_name(r.stop)), " spread ", spread);
       CHECK(spread < 0.05);
