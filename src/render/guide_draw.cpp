@@ -6,37 +6,25 @@
 #include <cmath>
 
 #include "layout/labels.h"
+#include "render/text_shaping.h"
 
 namespace flowfold {
 
 namespace {
 
-constexpr double kCapHeightEm = 0.729;  // DejaVu Sans cap height, as render.cpp sets labels
-constexpr double kEm = 10.0;            // text is shaped at this size (mm) and scaled
 
 void set_rgb(cairo_t* cr, const Rgba& c, double k = 1) { cairo_set_source_rgb(cr, c.r * k, c.g * k, c.b * k); }
 
 // One label as render.cpp draws labels: cap box centred on `center`, shrunk to `max_width`; unhinted.
 // `left`: the text starts where the label's estimated box starts (lines of a list read from one margin).
 void draw_text(cairo_t* cr, const Label& l, const std::string& family, bool left = false) {
-  PangoLayout* layout = pango_cairo_create_layout(cr);
-  PangoContext* ctx = pango_layout_get_context(layout);
-  cairo_font_options_t* fo = cairo_font_options_create();
-  cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-  pango_cairo_context_set_font_options(ctx, fo);
-  cairo_font_options_destroy(fo);
-  pango_layout_context_changed(layout);
-  PangoFontDescription* desc = pango_font_description_from_string(family.c_str());
-  pango_font_description_set_absolute_size(desc, kEm * PANGO_SCALE);
-  pango_layout_set_font_description(layout, desc);
-  pango_font_description_free(desc);
-  pango_layout_set_text(layout, l.text.c_str(), -1);
-  PangoRectangle logical;
-  pango_layout_get_extents(layout, nullptr, &logical);
-  const double width = logical.width / static_cast<double>(PANGO_SCALE);
-  const double baseline = pango_layout_get_baseline(layout) / static_cast<double>(PANGO_SCALE);
-  double k = l.height / (kEm * kCapHeightEm);
+  PangoContext* context = pango_cairo_create_context(cr);
+  set_unhinted_font_options(context);
+  const ShapedText shaped = shape_text(context, family, l.text);
+  g_object_unref(context);  // the layout keeps its own reference
+  PangoLayout* layout = shaped.layout;
+  const double width = shaped.width, baseline = shaped.baseline;
+  double k = l.height / (kShapeEm * kCapHeightEm);
   if (l.max_width > 0 && width * k > l.max_width) k = l.max_width / width;
   cairo_save(cr);
   cairo_translate(cr, l.center.x(), l.center.y());
@@ -48,7 +36,7 @@ void draw_text(cairo_t* cr, const Label& l, const std::string& family, bool left
                                              : estimate_text_width(l.text, l.height);
     x = -estimated / 2 / k;
   }
-  cairo_move_to(cr, x, -(baseline - kEm * kCapHeightEm / 2));
+  cairo_move_to(cr, x, -(baseline - kShapeEm * kCapHeightEm / 2));
   pango_cairo_show_layout(cr, layout);
   cairo_restore(cr);
   g_object_unref(layout);

@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "core/file_extension.h"
 #include "render/guide_draw.h"
+#include "render/text_shaping.h"
 #include "render/registration.h"
 #include "render/texture.h"
 
@@ -28,20 +29,13 @@ namespace flowfold {
 namespace {
 
 constexpr double kPointsPerMm = 72.0 / 25.4;
-constexpr double kCapHeightEm = 0.729;  // DejaVu Sans cap height; labels give their cap height in mm
-constexpr double kLayoutEm = 10.0;      // text is shaped once at this size (mm) and scaled per label
 
 /// Shapes and caches label texts: Pango layouts at a fixed size, hinting off, so scaling is exact.
 class TextCache {
  public:
   TextCache(cairo_t* cr, const std::string& family) {
     context_ = pango_cairo_create_context(cr);
-    cairo_font_options_t* fo = cairo_font_options_create();
-    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-    cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
-    pango_cairo_context_set_font_options(context_, fo);
-    cairo_font_options_destroy(fo);
+    set_unhinted_font_options(context_, true);
     family_ = family;
   }
   ~TextCache() {
@@ -53,8 +47,8 @@ class TextCache {
 
   struct Shaped {
     PangoLayout* layout;
-    double width;     ///< logical width, mm at kLayoutEm
-    double baseline;  ///< from the layout's top, mm at kLayoutEm
+    double width;     ///< logical width, mm at kShapeEm
+    double baseline;  ///< from the layout's top, mm at kShapeEm
     /// When the text is one run in one font (ids, names): its glyphs, drawn directly (several times faster
     /// than the whole layout); else null and the layout is drawn.
     PangoFont* font = nullptr;
@@ -65,16 +59,9 @@ class TextCache {
     const std::string key = fam + '\n' + text;
     auto it = cache_.find(key);
     if (it != cache_.end()) return it->second;
-    PangoLayout* layout = pango_layout_new(context_);
-    PangoFontDescription* desc = pango_font_description_from_string(fam.c_str());
-    pango_font_description_set_absolute_size(desc, kLayoutEm * PANGO_SCALE);
-    pango_layout_set_font_description(layout, desc);
-    pango_font_description_free(desc);
-    pango_layout_set_text(layout, text.c_str(), -1);
-    PangoRectangle logical;
-    pango_layout_get_extents(layout, nullptr, &logical);
-    Shaped s{layout, logical.width / static_cast<double>(PANGO_SCALE),
-             pango_layout_get_baseline(layout) / static_cast<double>(PANGO_SCALE)};
+    const ShapedText shaped = shape_text(context_, fam, text);
+    PangoLayout* layout = shaped.layout;
+    Shaped s{layout, shaped.width, shaped.baseline};
     if (pango_layout_get_line_count(layout) == 1) {
       PangoLayoutLine* line = pango_layout_get_line_readonly(layout, 0);
       if (line->runs && !line->runs->next) {
@@ -126,7 +113,7 @@ const TextStyle& text_style(const Profile& p, LabelKind kind) {
 void draw_label(cairo_t* cr, TextCache& cache, const Label& l, const TextStyle& style) {
   const TextCache::Shaped& s = cache.get(l.text, style.font);
   if (s.width <= 0) return;
-  double k = l.height / (kLayoutEm * kCapHeightEm);  // layout mm → label mm
+  double k = l.height / (kShapeEm * kCapHeightEm);  // layout mm → label mm
   if (l.max_width > 0 && s.width * k > l.max_width) k = l.max_width / s.width;
   cairo_save(cr);
   cairo_translate(cr, l.center.x(), l.center.y());
@@ -134,10 +121,10 @@ void draw_label(cairo_t* cr, TextCache& cache, const Label& l, const TextStyle& 
   cairo_scale(cr, k, k);
   // Centre the cap box (baseline up to cap height) on the label's centre.
   if (s.glyphs) {
-    cairo_move_to(cr, -s.width / 2, kLayoutEm * kCapHeightEm / 2);  // glyphs are drawn on the baseline
+    cairo_move_to(cr, -s.width / 2, kShapeEm * kCapHeightEm / 2);  // glyphs are drawn on the baseline
     pango_cairo_show_glyph_string(cr, s.font, s.glyphs);
   } else {
-    cairo_move_to(cr, -s.width / 2, -(s.baseline - kLayoutEm * kCapHeightEm / 2));
+    cairo_move_to(cr, -s.width / 2, -(s.baseline - kShapeEm * kCapHeightEm / 2));
     pango_cairo_show_layout(cr, s.layout);
   }
   cairo_restore(cr);

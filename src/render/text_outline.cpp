@@ -3,13 +3,9 @@
 #include <cairo.h>
 #include <pango/pangocairo.h>
 
-namespace flowfold {
+#include "render/text_shaping.h"
 
-namespace {
-// The placement constants of render.cpp's draw_label, so engraved ids sit where printed ones do.
-constexpr double kCapHeightEm = 0.729;  // DejaVu Sans cap height per em
-constexpr double kLayoutEm = 10.0;      // shaped at this size (mm), then scaled
-}  // namespace
+namespace flowfold {
 
 std::vector<std::vector<Vec2>> label_outlines(const Label& label, const std::string& family, double tolerance) {
   std::vector<std::vector<Vec2>> out;
@@ -17,28 +13,18 @@ std::vector<std::vector<Vec2>> label_outlines(const Label& label, const std::str
   cairo_surface_t* surface = cairo_recording_surface_create(CAIRO_CONTENT_ALPHA, nullptr);
   cairo_t* cr = cairo_create(surface);
   PangoContext* context = pango_cairo_create_context(cr);
-  cairo_font_options_t* fo = cairo_font_options_create();
-  cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-  pango_cairo_context_set_font_options(context, fo);
-  cairo_font_options_destroy(fo);
-  PangoLayout* layout = pango_layout_new(context);
-  PangoFontDescription* desc = pango_font_description_from_string(family.c_str());
-  pango_font_description_set_absolute_size(desc, kLayoutEm * PANGO_SCALE);
-  pango_layout_set_font_description(layout, desc);
-  pango_font_description_free(desc);
-  pango_layout_set_text(layout, label.text.c_str(), -1);
-  PangoRectangle logical;
-  pango_layout_get_extents(layout, nullptr, &logical);
-  const double width = logical.width / static_cast<double>(PANGO_SCALE);
-  const double baseline = pango_layout_get_baseline(layout) / static_cast<double>(PANGO_SCALE);
+  set_unhinted_font_options(context);
+  // Shaped and placed as render.cpp's draw_label does, so engraved ids sit where printed ones do.
+  const ShapedText shaped = shape_text(context, family, label.text);
+  PangoLayout* layout = shaped.layout;
+  const double width = shaped.width, baseline = shaped.baseline;
   if (width > 0) {
-    double k = label.height / (kLayoutEm * kCapHeightEm);
+    double k = label.height / (kShapeEm * kCapHeightEm);
     if (label.max_width > 0 && width * k > label.max_width) k = label.max_width / width;
     cairo_translate(cr, label.center.x(), label.center.y());
     cairo_rotate(cr, label.angle_rad);
     cairo_scale(cr, k, k);
-    cairo_move_to(cr, -width / 2, -(baseline - kLayoutEm * kCapHeightEm / 2));
+    cairo_move_to(cr, -width / 2, -(baseline - kShapeEm * kCapHeightEm / 2));
     pango_cairo_layout_path(cr, layout);
     cairo_identity_matrix(cr);  // read the path back in page mm
     cairo_set_tolerance(cr, tolerance);
