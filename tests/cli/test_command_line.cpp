@@ -17,7 +17,7 @@ using flowfold::test::read_file;
 using flowfold::test::run_flowfold;
 using flowfold::test::scratch_dir;
 
-std::string example(const std::string& name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
+using flowfold::test::example;
 
 int count_lines(const std::string& s) {
   int n = 0;

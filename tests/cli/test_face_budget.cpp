@@ -24,7 +24,7 @@ using flowfold::test::run_flowfold;
 using flowfold::test::scratch_dir;
 using Json = nlohmann::json;
 
-std::string example(const std::string& name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
+using flowfold::test::example;
 
 // The title block's text, as a reader of the PDF gets it (pdftotext keeps the line).
 std::string pdf_text(const fs::path& pdf) { return run_command("pdftotext -layout '" + pdf.string() + "' -").out; }

@@ -12,15 +12,10 @@ namespace fs = std::filesystem;
 namespace {
 
 using flowfold::test::read_file;
+using flowfold::test::pdf_pages;
 using flowfold::test::run_command;
 using flowfold::test::run_flowfold;
 using flowfold::test::scratch_dir;
-
-int pdf_pages(const fs::path& pdf) {
-  const auto info = run_command("pdfinfo " + pdf.string());
-  const auto at = info.out.find("Pages:");
-  return at == std::string::npos ? -1 : std::stoi(info.out.substr(at + 6));
-}
 
 std::string model(const char* name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
 

@@ -21,7 +21,7 @@ using flowfold::test::run_command;
 using flowfold::test::run_flowfold;
 using flowfold::test::scratch_dir;
 
-std::string example(const std::string& name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
+using flowfold::test::example;
 
 /// The text of a PDF string operand sequence: "(12)Tj" or "[(6)36(.)]TJ" → "12", "6.".
 std::string shown_text(const std::string& line) {

@@ -21,7 +21,7 @@ using flowfold::test::run_command;
 using flowfold::test::run_flowfold;
 using flowfold::test::scratch_dir;
 
-std::string example(const char* name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
+using flowfold::test::example;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 

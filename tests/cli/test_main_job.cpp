@@ -25,7 +25,7 @@ using flowfold::test::run_flowfold;
 using flowfold::test::scratch_dir;
 using flowfold::test::fetched_model;
 
-std::string example(const std::string& name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
+using flowfold::test::example;
 
 int count_lines(const std::string& s) {
   int n = 0;

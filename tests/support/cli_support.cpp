@@ -40,4 +40,12 @@ std::string read_file(const std::filesystem::path& path) {
   return s.str();
 }
 
+std::string example(const std::string& name) { return std::string(FLOWFOLD_SOURCE_DIR) + "/examples/" + name; }
+
+int pdf_pages(const std::filesystem::path& pdf) {
+  const CommandResult info = run_command("pdfinfo " + pdf.string());
+  const auto at = info.out.find("Pages:");
+  return at == std::string::npos ? -1 : std::stoi(info.out.substr(at + 6));
+}
+
 }  // namespace flowfold::test

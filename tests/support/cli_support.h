@@ -24,4 +24,10 @@ std::filesystem::path scratch_dir(const std::string& name);
 /// The whole file as bytes ("" when it cannot be read).
 std::string read_file(const std::filesystem::path& path);
 
+/// The path of a bundled model, examples/NAME in the source tree.
+std::string example(const std::string& name);
+
+/// The page count pdfinfo reads from a PDF (-1 when it reads none).
+int pdf_pages(const std::filesystem::path& pdf);
+
 }  // namespace flowfold::test
