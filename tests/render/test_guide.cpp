@@ -16,6 +16,7 @@
 #include "layout/layout.h"
 #include "layout/layout_test_nets.h"
 #include "mesh/generators.h"
+#include "render/cutter_test_util.h"
 #include "render/guide.h"
 #include "render/render.h"
 #include "support/svg_scan.h"
@@ -60,25 +61,6 @@ int sheet_piece_of(const Sheets& s, int f) {
 }
 
 Vec3 normal_of(const Mesh& m, int f) { return face_area_vector(m.positions, m.faces[f]).normalized(); }
-
-struct TempDir {
-  fs::path path;
-  TempDir() : path(fs::temp_directory_path() / ("flowfold-guide-test-" + std::to_string(::getpid()))) {
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 using Rgb8 = std::array<int, 3>;
 Rgb8 rgb8(const Rgba& c) {
@@ -162,7 +144,7 @@ TEST_CASE("guide: a face hidden behind a nearer one is drawn before it (rendered
   CHECK(near_box.width() == doctest::Approx(far_box.width() / 3).epsilon(1e-6));
   // Drawn to pixels: inside the near face (off its diagonals) the colour is the near piece's, lit; beside
   // it, within the far face, the far piece's.
-  TempDir dir;
+  CutterTempDir dir("guide-test");
   RenderOptions ro;
   ro.dpi = 200;
   ro.png_all_pages = true;
@@ -210,7 +192,7 @@ TEST_CASE("guide: every piece's colour is in the guide (SVG) and on the sheets (
                     static_cast<int>(sheets.pages.size()) + guide_pages);
     REQUIRE(static_cast<int>(g.pages.size()) == guide_pages);
     CHECK(guide_pages == (mode == GuideMode::Page ? 1 : 2));
-    TempDir dir;
+    CutterTempDir dir("guide-test");
     RenderOptions ro;
     ro.guide = &g;
     const RenderResult r = render_sheets(sheets, load_profile("print"), dir.file("cube.svg"), ro);
@@ -233,7 +215,7 @@ TEST_CASE("guide: every piece's colour is in the guide (SVG) and on the sheets (
           "page " + std::to_string(r.files.size()) + " of " + std::to_string(r.files.size()) + ", assembly guide");
   }
   // Without a guide the sheets carry no tags: no piece colour on them.
-  TempDir dir;
+  CutterTempDir dir("guide-test");
   const RenderResult plain = render_sheets(sheets, load_profile("print"), dir.file("plain.svg"));
   const std::set<Rgb8> fills = svg_fills(slurp(plain.files[0]));
   for (size_t p = 0; p < sheets.pieces.size(); ++p) CHECK(fills.count(rgb8(guide_color(static_cast<int>(p)))) == 0);
