@@ -1,5 +1,7 @@
 #pragma once
 // Sheets and independent measurements shared by the cutter output tests.
+#include <doctest/doctest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +10,8 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 #include "layout/layout.h"
 #include "layout/layout_test_nets.h"
@@ -104,6 +108,26 @@ inline std::pair<double, double> tab_sides_and_bases(const Tab& t) {
   for (size_t i = 0; i < t.polygon.size(); ++i) per += (t.polygon[(i + 1) % t.polygon.size()] - t.polygon[i]).norm();
   const double base = (t.polygon[1] - t.polygon[0]).norm();
   return {per - base, base};
+}
+
+/// The points of a path's d (M/L/Z with absolute coordinates, as our writer makes them) and whether it closes.
+inline std::pair<std::vector<Vec2>, bool> parse_d(const std::string& d) {
+  std::vector<Vec2> pts;
+  std::istringstream in(d);
+  std::string tok;
+  bool closed = false;
+  while (in >> tok) {
+    if (tok == "Z") {
+      closed = true;
+      continue;
+    }
+    REQUIRE((tok[0] == 'M' || tok[0] == 'L'));
+    const double x = std::stod(tok.substr(1));
+    double y = 0;
+    in >> y;
+    pts.emplace_back(x, y);
+  }
+  return {pts, closed};
 }
 
 inline bool have_program(const std::string& name) {

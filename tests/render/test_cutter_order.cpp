@@ -159,19 +159,7 @@ TEST_CASE("cutter plan: mountain, valley and tab folds on their own tools, count
                            : layer == "score_tab"    ? kTabColor
                                                      : kCutColor;
         CHECK(style.find(std::string("stroke:") + want) != std::string::npos);
-        std::vector<Vec2> pts;
-        std::istringstream in(flowfold::test::svg_attr(tag.attrs, "d"));
-        std::string tok;
-        bool closed = false;
-        while (in >> tok) {
-          if (tok == "Z") {
-            closed = true;
-            continue;
-          }
-          double y = 0;
-          in >> y;
-          pts.emplace_back(std::stod(tok.substr(1)), y);
-        }
+        const auto [pts, closed] = parse_d(flowfold::test::svg_attr(tag.attrs, "d"));
         add_segments(pts, closed, layer_segments[layer]);
       }
       CHECK(layer_segments["score_mountain"] == printed[FoldKind::Mountain]);

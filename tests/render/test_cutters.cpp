@@ -73,26 +73,6 @@ std::vector<SvgPath> svg_paths(const std::string& svg, std::set<std::string>& el
   return out;
 }
 
-/// The points of a path's d (M/L/Z with absolute coordinates, as our writer makes them) and whether it closes.
-std::pair<std::vector<Vec2>, bool> parse_d(const std::string& d) {
-  std::vector<Vec2> pts;
-  std::istringstream in(d);
-  std::string tok;
-  bool closed = false;
-  while (in >> tok) {
-    if (tok == "Z") {
-      closed = true;
-      continue;
-    }
-    REQUIRE((tok[0] == 'M' || tok[0] == 'L'));
-    const double x = std::stod(tok.substr(1));
-    double y = 0;
-    in >> y;
-    pts.emplace_back(x, y);
-  }
-  return {pts, closed};
-}
-
 double polyline_length(const std::vector<Vec2>& p, bool closed) {
   double len = 0;
   for (size_t i = 0; i + 1 < p.size(); ++i) len += (p[i + 1] - p[i]).norm();
