@@ -93,7 +93,7 @@ void Layouter::nest(const std::vector<Local>& locals) {
     for (const auto& t : l.faces) parts.push_back({t[0], t[1], t[2]});
     for (const Tab& t : l.tabs) parts.push_back(t.polygon);
     for (const auto& box : l.extra_ink) parts.push_back({box.begin(), box.end()});
-    for (const Segment& s : l.leaders) parts.push_back({s.a, s.b});
+    for (const Segment& s : l.leaders) parts.push_back({s.a, s.b});  // last: not part of the stated box
   }
   NestOptions no;
   no.gap = opt_.piece_gap;
@@ -109,15 +109,16 @@ void Layouter::nest(const std::vector<Local>& locals) {
       sheets_.pages.push_back(new_page());
       page_tile_.emplace_back();
     }
-    Page& page = sheets_.pages[at.bin];
-    const size_t faces_before = page.faces.size(), tabs_before = page.tabs.size();
-    add_piece_to_page(page, locals[i], static_cast<int>(i), Pose{at.angle, at.offset, Vec2(0, 0)});
-    // Its box on the page, as the box packers state it: faces and tabs.
+    add_piece_to_page(sheets_.pages[at.bin], locals[i], static_cast<int>(i), Pose{at.angle, at.offset, Vec2(0, 0)});
+    // Its box on the page as the box packers state it (Local::w × h): faces, tabs and label boxes.
+    const auto [cos_a, sin_a] = cos_sin(at.angle);
     Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
-    for (size_t k = faces_before; k < page.faces.size(); ++k)
-      for (const Vec2& p : page.faces[k]) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    for (size_t k = tabs_before; k < page.tabs.size(); ++k)
-      for (const Vec2& p : page.tabs[k].polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const auto& parts = shapes[i].parts;
+    for (size_t k = 0; k + locals[i].leaders.size() < parts.size(); ++k)
+      for (const Vec2& p : parts[k]) {
+        const Vec2 q = at.offset + Vec2(cos_a * p.x() - sin_a * p.y(), sin_a * p.x() + cos_a * p.y());
+        lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+      }
     sheets_.pieces[i].pages.push_back(at.bin);
     sheets_.pieces[i].width = lo.x() <= hi.x() ? hi.x() - lo.x() : 0;
     sheets_.pieces[i].height = lo.y() <= hi.y() ? hi.y() - lo.y() : 0;
