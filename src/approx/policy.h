@@ -40,6 +40,8 @@ struct UnfoldPolicyOptions {
   FlatRegionOptions flat;
   /// After Tabu, move seams of its overlap-free pieces onto sharp edges and shorten them (unfold/seam_polish.h).
   bool polish_seams = true;
+  /// What polishing charges for a cut ending at a smooth vertex, a slit no glue tab fits (SeamPolishOptions::end_cost).
+  double cut_end_cost = SeamPolishOptions{}.end_cost;
   ProgressCallback progress;
 };
 

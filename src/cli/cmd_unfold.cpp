@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/command.h"
 #include "cli/face_budget.h"
@@ -287,15 +288,21 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     Run run = run_once(loaded, *args, options, plan, budget_applies, 0.0);
     // Fitted to the page, the scale is an estimate until the layout (a model of many parts is fitted piece by
     // piece, not as one net): when the median printed edge came out short of --min-edge, or far past it after
-    // decimating, decimate again for the scale the layout found (twice at most).
+    // decimating, decimate again for the scale the layout found (twice at most). A new face count gives a new
+    // net and so a new fitted scale, which can swing back: the most detailed run that reached the floor wins.
+    auto printed_edge = [&](const Run& r) { return median_edge_length(r.mesh) * r.sheets.scale; };
+    std::optional<Run> reached;
     for (int pass = 0; pass < 2 && budget_applies && args->faces.faces == "auto" &&
                        plan.layout.size_mode == SizeMode::Fit && run.sheets.scale > 0;
          ++pass) {
-      const double printed = median_edge_length(run.mesh) * run.sheets.scale;
+      const double printed = printed_edge(run);
       const bool short_of = printed < args->faces.min_edge && !run.budget.floored;  // fewer faces are to be had
       if (!short_of && !(run.budget.decimated && printed > kOvershoot * args->faces.min_edge)) break;
-      run = run_once(loaded, *args, options, plan, budget_applies, run.sheets.scale);
+      const double found_scale = run.sheets.scale;
+      if (!short_of && (!reached || run.mesh.num_faces() > reached->mesh.num_faces())) reached = std::move(run);
+      run = run_once(loaded, *args, options, plan, budget_applies, found_scale);
     }
+    if (reached && printed_edge(run) < args->faces.min_edge && !run.budget.floored) run = std::move(*reached);
     progress.clear();
     const Mesh& mesh = run.mesh;
     const UnfoldOutcome& result = run.result;

@@ -5,9 +5,9 @@
 #include <numeric>
 #include <tuple>
 
-#include "unfold/predicates.h"
-
+#include "unfold/cut_ends.h"
 #include "unfold/overlap_index.h"
+#include "unfold/predicates.h"
 #include "unfold/unfold_tree.h"
 
 namespace flowfold {
@@ -46,6 +46,10 @@ class Polisher {
       for (int f = 0; f < n; ++f)
         for (int k = 0; k < 3; ++k)
           if (flat_->locked[f][k] && !tree_.is_hinge(f, k)) open_[component_[f]] = 0;
+    ends_ = cut_end_weights(mesh, topo, opt_.end_cost * cell_);
+    ends_.degree.assign(mesh.positions.size(), 0);
+    for (const Edge& e : topo_.edges)
+      if (e.sides.size() == 2 && is_cut(e.sides[0][0], e.sides[0][1])) ++ends_.degree[e.v0], ++ends_.degree[e.v1];
     mark_.assign(n, 0);
     budget_ = opt_.max_faces_placed > 0 ? opt_.max_faces_placed : 40L * n;
   }
@@ -96,7 +100,7 @@ class Polisher {
       const auto [f, k] = e.sides[0];
       if (is_cut(f, k)) sum += cost(f, k);
     }
-    return sum;
+    return sum + ends_.total();
   }
 
   // The cut edges of the open pieces, costliest first (ties in edge order).
@@ -141,19 +145,47 @@ class Polisher {
     return out;
   }
 
-  // Hinges the cut edge c and cuts the cheapest tree edge of its cycle whose side then overlaps nothing.
+  // How the cost of cut ends changes when edge (fc, kc) is hinged and edge (fa, ka) cut: the first's
+  // vertices lose a cut edge, the second's gain one.
+  double end_change(int fc, int kc, int fa, int ka) const {
+    const std::array<int, 4> v = {mesh_.faces[fc][kc], mesh_.faces[fc][(kc + 1) % 3], mesh_.faces[fa][ka],
+                                  mesh_.faces[fa][(ka + 1) % 3]};
+    constexpr std::array<int, 4> step = {-1, -1, 1, 1};
+    double change = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      bool seen = false;
+      int net = 0;
+      for (int j = 0; j < 4; ++j) {
+        seen |= j < i && v[j] == v[i];
+        if (v[j] == v[i]) net += step[j];
+      }
+      if (seen || net == 0) continue;
+      const int deg = ends_.degree[v[i]];
+      change += ends_.cost(v[i], deg + net) - ends_.cost(v[i], deg);
+    }
+    return change;
+  }
+
+  void move_ends(int fc, int kc, int fa, int ka) {
+    --ends_.degree[mesh_.faces[fc][kc]], --ends_.degree[mesh_.faces[fc][(kc + 1) % 3]];
+    ++ends_.degree[mesh_.faces[fa][ka]], ++ends_.degree[mesh_.faces[fa][(ka + 1) % 3]];
+  }
+
+  // Hinges the cut edge c and cuts the tree edge of its cycle that lowers the cost most (the edges' costs and
+  // their ends') whose side then overlaps nothing.
   bool try_hinge(const CutEdge& c) {
     const int y = topo_.neighbor[c.x][c.kx];
     std::vector<std::pair<double, int>> cuts;
     for (int a : cycle(c.x, y)) {
       const int k = tree_.parent_edge(a);
       if (flat_ && flat_->locked[a][k]) continue;
-      const double ca = cost(a, k);
-      if (ca < c.cost * (1.0 - 1e-9)) cuts.emplace_back(ca, a);
+      const double change = cost(a, k) - c.cost + end_change(c.x, c.kx, a, k);
+      if (change < -1e-9 * c.cost) cuts.emplace_back(change, a);
     }
     std::sort(cuts.begin(), cuts.end());
     if (static_cast<int>(cuts.size()) > opt_.cuts_tried) cuts.resize(opt_.cuts_tried);
-    for (const auto& [ca, a] : cuts) {
+    for (const auto& [change, a] : cuts) {
+      const int ka = tree_.parent_edge(a);
       const auto& side = tree_.split(a);
       auto clear_of_rest = [&](int g, const Corners2& corners) {
         ++placed_;
@@ -166,6 +198,7 @@ class Polisher {
       if (!clear) continue;
       if (!rigid(side.faces)) continue;
       index_->update(side.faces, placed_corners_);
+      move_ends(c.x, c.kx, a, ka);
       if (mover_edge >= 0)
         tree_.commit_split(mover_edge, placed_corners_);
       else
@@ -208,6 +241,7 @@ class Polisher {
   std::vector<int> component_;
   std::vector<Vec3> normal_;
   std::vector<char> open_;  // per component: overlap-free with its flat regions whole
+  CutEnds ends_;  // what the cuts' ends cost, and the cut edges at each vertex
   std::vector<unsigned> mark_;
   unsigned stamp_ = 0;
   std::vector<Corners2> placed_corners_;

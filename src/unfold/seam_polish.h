@@ -20,13 +20,16 @@ struct SeamPolishOptions {
   int passes = 3;              ///< sweeps over the cut edges, costliest first; stops early once a sweep changes nothing
   int cuts_tried = 16;         ///< tree edges tried per cut edge, cheapest first
   int max_cycle = 4096;        ///< tree path length beyond which a cut edge is left as it is
+  /// The cost of a cut ending at a smooth interior vertex (unfold/cut_ends.h: a slit no glue tab fits), in
+  /// mean edge lengths; less towards a sharp corner, nothing on a boundary. 0: ends cost nothing.
+  double end_cost = 4.0;
   /// The flat regions the net keeps whole (the ones Tabu ran with), or null. A piece whose regions are not all
   /// whole is left untouched.
   std::shared_ptr<const FlatRegions> flat;
 };
 
 struct SeamPolishResult {
-  double cost_before = 0, cost_after = 0;  ///< total cut cost of the net's glued edges
+  double cost_before = 0, cost_after = 0;  ///< total cut cost of the net's glued edges and of their ends
   long swaps = 0;
   long faces_placed = 0;
 };

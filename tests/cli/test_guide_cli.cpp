@@ -44,7 +44,18 @@ TEST_CASE("guide CLI: last page of the PDF, counted in the summary and the page 
   REQUIRE(run_flowfold(args + " -q --guide none -o " + (dir / "none.pdf").string()).code == 0);
   CHECK(pdf_pages(dir / "none.pdf") == pages - 1);
   REQUIRE(run_flowfold(args + " -q --guide pieces -o " + (dir / "cards.pdf").string()).code == 0);
-  CHECK(pdf_pages(dir / "cards.pdf") == pages + 2);  // 25 parts, 20 cards to an A4 page
+  // One "joins" line per split part in the guide's list; with `pieces`, one card per part on the pages after.
+  auto count_joins = [](const std::string& t) {
+    int n = 0;
+    for (size_t at = t.find("joins"); at != std::string::npos; at = t.find("joins", at + 1)) ++n;
+    return n;
+  };
+  const int parts = count_joins(text);
+  REQUIRE(parts > 20);
+  const int with_cards = pdf_pages(dir / "cards.pdf");
+  CHECK(with_cards > pages);
+  const std::string cards = run_command("pdftotext -f " + std::to_string(pages + 1) + " " + (dir / "cards.pdf").string() + " -").out;
+  CHECK(count_joins(cards) == parts);
   fs::remove_all(dir);
 }
 
