@@ -99,7 +99,7 @@ TEST_CASE("edge ids in the PDF are never below --min-font (6 pt by default, 8 wh
   }
 }
 
-TEST_CASE("real models decimated to a buildable size: ids at the floor, tabs on 95 % of glued edges but slits, read from the files") {
+TEST_CASE("real models decimated to a buildable size: ids at the floor, tabs on 95 % of glued edges, read from the files") {
   struct Case {
     const char* model;
     int faces;
@@ -140,8 +140,8 @@ TEST_CASE("real models decimated to a buildable size: ids at the floor, tabs on 
       tabs += svg_tab_count(read_file(file));
     }
     // Slits (both sides of a cut on one piece, meeting at a corner of a nearly flat vertex: a wedge of its
-    // angle deficit, a degree or two on a smooth scan) leave no room for any tab and are counted apart; the
-    // run names them. Every other glued edge gets its tab, 95 % of them at least.
+    // angle deficit, a degree or two on a smooth scan) leave no room for any tab; the run names them. Seam
+    // polishing ends cut paths where a tab fits (unfold/cut_ends.h), so 95 % of all glued edges get a tab.
     int slits = 0, left_out = 0;
     if (std::regex_search(r.out, m, std::regex("([0-9]+) of [0-9]+ glue tab\\(s\\) left out"))) left_out = std::stoi(m[1]);
     if (std::regex_search(r.out, m, std::regex("([0-9]+) of them close a narrow slit"))) slits = std::stoi(m[1]);
@@ -149,7 +149,7 @@ TEST_CASE("real models decimated to a buildable size: ids at the floor, tabs on 
     CAPTURE(tabs);
     CAPTURE(slits);
     CHECK(tabs + left_out == glued);
-    CHECK(tabs >= 0.95 * (glued - slits));
-    CHECK(tabs >= 0.8 * glued);
+    CHECK(tabs >= 0.95 * glued);
+    CHECK(slits * 20 <= glued);  // at most 5 % of the glued edges are slits
   }
 }
