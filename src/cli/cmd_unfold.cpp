@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include "cli/command.h"
 #include "cli/face_budget.h"
@@ -248,6 +247,36 @@ Run run_once(const Mesh& loaded, const UnfoldArgs& args, const UnfoldPolicyOptio
   return run;
 }
 
+double printed_edge(const Run& r) { return median_edge_length(r.mesh) * r.sheets.scale; }
+
+double tab_coverage(const Sheets& s) {
+  return s.cut_pairs > 0 ? 1.0 - static_cast<double>(s.tabs_dropped) / s.cut_pairs : 1.0;
+}
+
+// A round whose tab coverage is this much below the best round's lost more to its detail than it gained.
+constexpr double kCoverageGiven = 0.10;
+
+// The round to write. A new face count gives a new net and so a new fitted scale, which can swing back and
+// forth, and more faces can mean fewer tabs that fit (thin faces, short edges kept as features): of the rounds
+// that reached --min-edge (or could not decimate further), the most detailed whose tab coverage is within
+// kCoverageGiven of the best of them; with none, the last round.
+Run choose_round(std::vector<Run> rounds, double min_edge) {
+  double best = -1;
+  auto reached = [&](const Run& r) { return r.budget.floored || printed_edge(r) >= min_edge; };
+  for (const Run& r : rounds)
+    if (reached(r)) best = std::max(best, tab_coverage(r.sheets));
+  int chosen = static_cast<int>(rounds.size()) - 1;
+  if (best >= 0) {
+    chosen = -1;
+    for (int i = 0; i < static_cast<int>(rounds.size()); ++i) {
+      const Run& r = rounds[i];
+      if (!reached(r) || tab_coverage(r.sheets) < best - kCoverageGiven) continue;
+      if (chosen < 0 || r.mesh.num_faces() > rounds[chosen].mesh.num_faces()) chosen = i;
+    }
+  }
+  return std::move(rounds[chosen]);
+}
+
 std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<UnfoldArgs>();
   CLI::App* cmd = app.add_subcommand("unfold", "Unfold a model into a one-piece, overlap-free net and cutting sheets");
@@ -285,24 +314,22 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     args->layout.quiet = args->layout.quiet || global.quiet;
     ProgressLine progress(!global.quiet && isatty(STDERR_FILENO));
     options.progress = progress.callback();
-    Run run = run_once(loaded, *args, options, plan, budget_applies, 0.0);
+    std::vector<Run> rounds;
+    rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, 0.0));
     // Fitted to the page, the scale is an estimate until the layout (a model of many parts is fitted piece by
     // piece, not as one net): when the median printed edge came out short of --min-edge, or far past it after
-    // decimating, decimate again for the scale the layout found (twice at most). A new face count gives a new
-    // net and so a new fitted scale, which can swing back: the most detailed run that reached the floor wins.
-    auto printed_edge = [&](const Run& r) { return median_edge_length(r.mesh) * r.sheets.scale; };
-    std::optional<Run> reached;
+    // decimating, decimate again for the scale the layout found (twice at most).
     for (int pass = 0; pass < 2 && budget_applies && args->faces.faces == "auto" &&
-                       plan.layout.size_mode == SizeMode::Fit && run.sheets.scale > 0;
+                       plan.layout.size_mode == SizeMode::Fit && rounds.back().sheets.scale > 0;
          ++pass) {
-      const double printed = printed_edge(run);
-      const bool short_of = printed < args->faces.min_edge && !run.budget.floored;  // fewer faces are to be had
-      if (!short_of && !(run.budget.decimated && printed > kOvershoot * args->faces.min_edge)) break;
-      const double found_scale = run.sheets.scale;
-      if (!short_of && (!reached || run.mesh.num_faces() > reached->mesh.num_faces())) reached = std::move(run);
-      run = run_once(loaded, *args, options, plan, budget_applies, found_scale);
+      const Run& last = rounds.back();
+      const double printed = printed_edge(last);
+      const bool short_of = printed < args->faces.min_edge && !last.budget.floored;  // fewer faces are to be had
+      if (!short_of && !(last.budget.decimated && printed > kOvershoot * args->faces.min_edge)) break;
+      const double found_scale = last.sheets.scale;
+      rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, found_scale));
     }
-    if (reached && printed_edge(run) < args->faces.min_edge && !run.budget.floored) run = std::move(*reached);
+    Run run = choose_round(std::move(rounds), args->faces.min_edge);
     progress.clear();
     const Mesh& mesh = run.mesh;
     const UnfoldOutcome& result = run.result;

@@ -1,6 +1,7 @@
 // --faces auto|N|all and --min-edge (issue 18 item 1): a dense model is decimated before unfolding so its
 // median printed edge reaches --min-edge; the sheets and the summary say so. Checked from outside: the PDF's
 // text (pdftotext) for the note and the scale, the net JSON for the faces and their 3D edges.
+#include <cstdio>
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -121,6 +122,14 @@ TEST_CASE("a dense real scan with defaults: decimated, median printed edge >= 8 
   CHECK(faces > 100);
   CHECK(median_edge(job.net) * title_scale(job.text) >= 8.0);
   CHECK(job.text.find("decimated from 3 674 to " + std::to_string(faces) + " faces") != std::string::npos);
+  // Buildable: a tab on 95 % of the glued edges ("N of M glue tab(s) left out" when any is).
+  const size_t left = job.out.find(" glue tab(s) left out");
+  if (left != std::string::npos) {
+    const size_t start = job.out.rfind("warning: ", left) + 9;
+    int dropped = 0, wanted = 0;
+    REQUIRE(std::sscanf(job.out.c_str() + start, "%d of %d", &dropped, &wanted) == 2);
+    CHECK(dropped <= 0.05 * wanted);
+  }
   // The suggestion names a size for more detail.
   CHECK(job.text.find("more detail: --height") != std::string::npos);
   // With an explicit size the same rule holds at that size.
