@@ -32,6 +32,7 @@ std::function<int()> setup_decimate(CLI::App& app, const GlobalOptions& global) 
     check_output_path(args->out);
     LoadOptions load;
     load.weld_tolerance = args->weld_tolerance;
+    load.limits = global.limits;
     const Mesh mesh = load_valid_mesh(args->in, load);
     // docs/cli.md promises a result within 1% of N, so a model already below N is refused, not copied.
     if (mesh.num_faces() < args->faces)

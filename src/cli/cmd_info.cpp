@@ -159,18 +159,21 @@ std::string to_text(const std::string& path, const LoadInfo& info, const Mesh& m
   return o.str();
 }
 
-std::function<int()> setup_info(CLI::App& app, const GlobalOptions&) {
+std::function<int()> setup_info(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* cmd = app.add_subcommand("info", "Report what flowfold reads from a model and whether it can be unfolded");
   cmd->add_option("FILE", args->path, "Model: glTF/GLB, OBJ, STL, PLY or OFF")->required();
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->add_option("--weld-tolerance", args->weld_tolerance,
                   "Weld corners closer than this fraction of the bounding-box diagonal (default 1e-7)");
-  return [args]() {
+  return [args, &global]() {
     if (!(args->weld_tolerance >= 0 && args->weld_tolerance < 1))
       throw UsageError("--weld-tolerance must be in [0, 1)");
     LoadInfo info;
-    Mesh mesh = load_mesh(args->path, LoadOptions{args->weld_tolerance}, info);
+    LoadOptions load;
+    load.weld_tolerance = args->weld_tolerance;
+    load.limits = global.limits;
+    Mesh mesh = load_mesh(args->path, load, info);
     MeshReport report = validate_mesh(mesh, {});
     if (args->json) std::cout << to_json(args->path, info, mesh, report).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     else std::cout << to_text(args->path, info, mesh, report);

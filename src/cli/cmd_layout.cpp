@@ -33,7 +33,7 @@ std::function<int()> setup_layout(CLI::App& app, const GlobalOptions& global) {
   add_layout_options(cmd, args->layout);
   return [args, &global]() -> int {
     check_outputs({args->path}, {{"-o", args->out}});
-    const SheetPlan plan = plan_sheets(args->layout, args->out);
+    const SheetPlan plan = plan_sheets(args->layout, args->out, global.limits);
     LoadedNet loaded = read_net_json(args->path);
     LayoutCliOptions o = args->layout;
     o.quiet = o.quiet || global.quiet;

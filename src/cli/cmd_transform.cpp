@@ -70,7 +70,9 @@ int run_transform(const TransformArgs& args, const GlobalOptions& global) {
     throw UsageError("--t-min and --t-max must be positive numbers");
   }
   check_outputs({args.path}, {{"--out", args.out}});
-  Mesh mesh = load_valid_mesh(args.path);
+  LoadOptions load;
+  load.limits = global.limits;
+  Mesh mesh = load_valid_mesh(args.path, load);
   if (mesh.source_path.empty()) mesh.source_path = args.path;
   std::unique_ptr<Flow> flow = make_flow(*kind, mesh);
   if (args.t_max > flow->t_max() * (1.0 + 1e-12)) {

@@ -296,12 +296,13 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     // Every option is checked before the model is read, so a bad one costs milliseconds, not an unfold.
     UnfoldPolicyOptions options = to_policy_options(args->unfold);
     check_outputs({args->path}, {{"-o", args->out}, {"--net-json", args->net_json}, {"--approx-mesh", args->approx_mesh}});
-    const SheetPlan plan = plan_sheets(args->layout, args->out);
+    const SheetPlan plan = plan_sheets(args->layout, args->out, global.limits);
     check_face_budget(args->faces);
     if (!args->net_json.empty()) check_output_path(args->net_json);
     if (!args->approx_mesh.empty()) check_output_path(args->approx_mesh);
     LoadOptions load;
     load.weld_tolerance = args->weld_tolerance;
+    load.limits = global.limits;
     LoadInfo info;
     Mesh loaded = load_valid_mesh(args->path, load, info);
     // What the reader skipped or could not find (a texture, a material library) matters on paper too.

@@ -4,6 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "core/resource_limits.h"
 
 namespace flowfold::cli {
 
@@ -11,6 +14,8 @@ namespace flowfold::cli {
 struct GlobalOptions {
   bool quiet = false;    ///< -q: nothing on stderr but errors
   bool verbose = false;  ///< -v: also what each route tried on each piece (unfold)
+  std::vector<std::string> limit_assignments;  ///< --limit NAME=VALUE, as given
+  ResourceLimits limits;  ///< the ceilings with every --limit applied (set before any command runs)
 };
 
 /// Adds a subcommand to `app`; the returned callback runs it and returns the process exit code.

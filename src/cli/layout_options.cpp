@@ -165,10 +165,12 @@ SheetFormat sheet_format(const std::string& out_path, const Profile& profile) {
 
 }  // namespace
 
-SheetPlan plan_sheets(const LayoutCliOptions& o, const std::string& out_path) {
+SheetPlan plan_sheets(const LayoutCliOptions& o, const std::string& out_path, const ResourceLimits& limits) {
   SheetPlan plan;
   plan.profile = load_profile_or_suggest(o.profile);
   plan.layout = layout_options(o, plan.profile);
+  plan.limits = limits;
+  plan.layout.max_pages = limits.pages;
   plan.out_path = out_path;
   if (!(o.dpi >= 10 && o.dpi <= 1200)) throw UsageError("--dpi must be in [10, 1200]");
   if (!(o.flat_angle >= 0 && o.flat_angle <= 180)) throw UsageError("--flat-angle must be in [0, 180] degrees");
@@ -256,6 +258,7 @@ SheetsWritten write_laid_out_sheets(const Sheets& sheets, const Mesh& mesh, cons
     ro.png_all_pages = true;
     ro.mesh = &mesh;
     ro.tab_texture = o.tab_fill == "texture";
+    ro.limits = plan.limits;
     const RenderResult r = render_sheets(sheets, profile, out_path, ro);
     written.files = r.files;
     warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());

@@ -49,13 +49,14 @@ struct SheetPlan {
   SheetFormat format = SheetFormat::Print;
   GuideMode guide = GuideMode::None;  ///< the assembly guide's pages after the sheets (render/guide.h)
   std::string out_path;    ///< empty: no sheets are written (the options are still checked)
+  ResourceLimits limits;   ///< the page ceiling (also in `layout`) and the texture ceilings (--limit)
 };
 
 /// Resolves `o` against its profile and checks every value the way layout and rendering will (paper, margin
 /// against the paper, tab sizes, --dpi, the profile, the output extension, the output's folder), by laying
 /// out a one-triangle net with them. \throw UsageError (exit 2), OutputError when the output's folder is
 /// missing or not writable (exit 6).
-SheetPlan plan_sheets(const LayoutCliOptions& o, const std::string& out_path);
+SheetPlan plan_sheets(const LayoutCliOptions& o, const std::string& out_path, const ResourceLimits& limits = {});
 
 /// What was written: every file with its pages, and the figures of the layout.
 struct SheetsWritten {

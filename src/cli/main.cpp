@@ -7,6 +7,7 @@
 
 #include "cli/arguments.h"
 #include "cli/command.h"
+#include "cli/limit_option.h"
 #include "cli/suggest.h"
 #include "core/error.h"
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   GlobalOptions global;
   app.add_flag("-q,--quiet", global.quiet, "Nothing on stderr but errors");
   app.add_flag("-v,--verbose", global.verbose, "Also print what each route tried on each piece");
+  add_limit_option(app, global.limit_assignments);
 
   std::map<std::string, std::function<int()>> runners;
   for (auto& [name, setup] : registry()) runners[name] = setup(app, global);
@@ -83,6 +85,7 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   try {
+    global.limits = parse_limits(global.limit_assignments);  // a bad --limit costs no work
     for (auto* sub : app.get_subcommands())
       if (runners.count(sub->get_name())) return runners[sub->get_name()]();
     return kExitUsage;

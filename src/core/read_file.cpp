@@ -34,6 +34,7 @@ FileRead read_regular_file(const std::string& path, uintmax_t max_bytes) {
   } else if (!S_ISREG(st.st_mode)) {
     r.error = "is not a regular file (a device, FIFO or socket)";
   } else if (static_cast<uintmax_t>(st.st_size) > max_bytes) {
+    r.too_large = true;
     r.error = "file of " + std::to_string(st.st_size) + " bytes is larger than the " + size_text(max_bytes) +
               " flowfold reads";
   } else {

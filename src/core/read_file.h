@@ -9,6 +9,7 @@ namespace flowfold {
 struct FileRead {
   std::string bytes;
   std::string error;  ///< empty on success, else the reason ("no such file", "is a directory", ...)
+  bool too_large = false;  ///< the error is the size ceiling (the caller may say how to raise it)
 };
 
 /// The bytes of the regular file `path` (symbolic links followed) when it holds at most `max_bytes`.

@@ -374,6 +374,12 @@ Sheets Layouter::run() {
     sheets_.pieces[i].part = part_count[sheets_.pieces[i].net_piece]++;
   }
   place_pieces(locals);
+  // Packed pages hold a piece each at least, so only tiles (checked before they are made) could run away;
+  // many pieces at a poster size still meet the same ceiling.
+  if (static_cast<int64_t>(sheets_.pages.size()) > opt_.max_pages)
+    throw UsageError("at this size the " + std::to_string(locals.size()) + " pieces take " +
+                     std::to_string(sheets_.pages.size()) + " pages, more than the " + std::to_string(opt_.max_pages) +
+                     " pages flowfold lays out; choose a smaller size " + raise_hint("pages"));
   double title_top = printable_.y0;
   const int title_page = move_title_off_empty_first_page(title_top);
   title_block(sheets_.pages[title_page], scale, static_cast<int>(locals.size()), title_top);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/resource_limits.h"
 #include "layout/paper.h"
 #include "layout/sheets.h"
 #include "unfold/net.h"
@@ -44,10 +45,6 @@ enum class Packing {
   Shelf,    ///< rows of pieces, tallest first, each row as high as its first piece
 };
 
-/// Pages one layout may have: more (a small model at --scale 300 would tile into 56 401 pages, a larger
-/// scale exhausts memory) is refused as a usage error before the pages are made.
-constexpr int kMaxPages = 2000;
-
 struct LayoutOptions {
   PaperSize paper;            ///< portrait size; `landscape` swaps it
   bool landscape = false;
@@ -72,6 +69,10 @@ struct LayoutOptions {
   /// Model units; > 0: the unfolded shape is an approximation of the model, at most this far from it, which
   /// the title block states in mm at the printed size.
   double approximation_deviation = 0;
+  /// Pages one layout may have (ResourceLimits::pages, `--limit pages=N`): more (a small model at --scale 300
+  /// would tile into 56 401 pages, a larger scale exhausts memory) is refused as a usage error, tiles before
+  /// their pages are made.
+  int max_pages = ResourceLimits{}.pages;
 };
 
 /// Lays out `net` (the unfolding of `mesh`). Deterministic.

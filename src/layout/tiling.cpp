@@ -19,12 +19,13 @@ void Layouter::tile_piece(const Local& l, int piece) {
   const double n_turned = count(l.h, area.width()) * count(l.w, area.height());
   const bool rotated = n_turned < n_straight;
   const double tiles = std::min(n_straight, n_turned);
-  if (!(tiles + static_cast<double>(sheets_.pages.size()) <= kMaxPages))
+  if (!(tiles + static_cast<double>(sheets_.pages.size()) <= opt_.max_pages))
     throw UsageError("at this size piece " +
                      (sheets_.pieces[piece].name.empty() ? std::to_string(piece + 1) : sheets_.pieces[piece].name) +
                      " would be tiled over " +
                      std::to_string(static_cast<long long>(std::min(tiles, 1e18))) + " pages, more than the " +
-                     std::to_string(kMaxPages) + " pages flowfold lays out; choose a smaller size");
+                     std::to_string(opt_.max_pages) + " pages flowfold lays out; choose a smaller size " +
+                     raise_hint("pages"));
   const double w = rotated ? l.h : l.w, h = rotated ? l.w : l.h;
   const int nx = static_cast<int>(count(w, area.width())), ny = static_cast<int>(count(h, area.height()));
   sheets_.pieces[piece].width = w;

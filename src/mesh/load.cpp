@@ -22,7 +22,6 @@ namespace io {
 
 namespace {
 
-constexpr uintmax_t kMaxFileBytes = uintmax_t{2} << 30;
 
 bool starts_with_word(std::string_view bytes, std::string_view word) {
   if (bytes.size() < word.size() || bytes.substr(0, word.size()) != word) return false;
@@ -111,8 +110,9 @@ std::string utf16_to_utf8(std::string bytes) {
   return out;
 }
 
-std::string read_whole_file(const std::string& path) {
-  FileRead r = read_regular_file(path, kMaxFileBytes);
+std::string read_whole_file(const std::string& path, uintmax_t max_bytes) {
+  FileRead r = read_regular_file(path, max_bytes);
+  if (r.too_large) throw InputError(path, r.error + " " + raise_hint("file"));
   if (!r.error.empty()) throw InputError(path, r.error);
   return std::move(r.bytes);
 }
@@ -147,11 +147,11 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options) {
 Mesh load_mesh(const std::string& path, const LoadOptions& options, LoadInfo& info) {
   if (!(options.weld_tolerance >= 0) || !std::isfinite(options.weld_tolerance) || options.weld_tolerance >= 1)
     throw UsageError("weld tolerance must be in [0, 1), relative to the bounding-box diagonal");
-  std::string bytes = io::read_whole_file(path);
+  std::string bytes = io::read_whole_file(path, options.limits.file_bytes());
   bytes = io::without_utf8_bom(io::utf16_to_utf8(std::move(bytes)));
   if (bytes.empty()) throw InputError(path, "empty file");
   io::Format format = io::detect_format(bytes, path);
-  io::ReadContext context{path, std::filesystem::path(path).parent_path().string()};
+  io::ReadContext context{path, std::filesystem::path(path).parent_path().string(), options.limits};
   if (context.folder.empty()) context.folder = ".";
   io::ReadResult read;
   try {
@@ -165,6 +165,10 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options, LoadInfo& in
                                " needs a buffer larger than any allowed: it claims absurd counts");
   }
   Mesh mesh = std::move(read.mesh);
+  // The glTF reader checks this before instancing; the others' counts were bounded by the file's bytes.
+  if (static_cast<size_t>(mesh.num_faces()) > options.limits.triangles)
+    throw InputError(path, std::to_string(mesh.num_faces()) + " triangles, more than the ceiling of " +
+                               std::to_string(options.limits.triangles) + " " + raise_hint("triangles"));
   mesh.source_path = path;
   info = LoadInfo{};
   info.format = io::format_name(format);

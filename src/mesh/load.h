@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/resource_limits.h"
 #include "mesh/mesh.h"
 #include "mesh/weld.h"
 
@@ -14,6 +15,8 @@ namespace flowfold {
 struct LoadOptions {
   /// Corners closer than this, relative to the bounding-box diagonal, become one vertex. 0: exact matches only.
   double weld_tolerance = 1e-7;
+  /// The file, triangle and glTF ceilings checked while reading (core/resource_limits.h; `--limit`).
+  ResourceLimits limits;
 };
 
 /// What loading found, for `flowfold info`.

@@ -26,15 +26,13 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-// More triangles than this after instancing by nodes is a hostile file (or one we could never unfold anyway).
-constexpr size_t kMaxTriangles = size_t{8} << 20;
+// The ceilings of ResourceLimits this reader checks: triangles after instancing by nodes (more is a hostile
+// file, or one we could never unfold anyway); node instances visited (a node listed many times as a child of
+// a node listed many times multiplies); elements of accessors without a bufferView (zeros a sparse part may
+// override), which have no bytes behind them, so a tiny file could claim billions: all of them together,
+// over every instance that reads them, may number at most `sparse` or 16 per byte of the file, whichever
+// is larger.
 constexpr int kMaxNodeDepth = 256;
-// Node instances visited: a node listed many times as a child of a node listed many times multiplies.
-constexpr size_t kMaxNodeVisits = size_t{1} << 16;
-// Elements of accessors without a bufferView (zeros a sparse part may override) have no bytes behind them,
-// so a tiny file could claim billions: all of them together, over every instance that reads them, may
-// number at most this or 16 per byte of the file, whichever is larger.
-constexpr size_t kMaxUnbackedElements = size_t{1} << 22;
 constexpr size_t kUnbackedElementsPerByte = 16;
 
 struct Access {
@@ -66,7 +64,8 @@ bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::strin
   std::error_code ec;
   const Access& a = *static_cast<Access*>(user);
   if (!a.buffer_files.count(fs::weakly_canonical(path, ec).string())) return false;
-  FileRead r = read_regular_file(path, uintmax_t{2} << 30);
+  FileRead r = read_regular_file(path, a.context->limits.file_bytes());
+  if (r.too_large) r.error += " " + raise_hint("file");
   if (!r.error.empty()) {
     if (err) *err += "cannot read " + path + ": " + r.error + "\n";
     return false;
@@ -305,9 +304,11 @@ int component_size(int type) {
 
 class Reader {
  public:
-  Reader(const tinygltf::Model& model, const std::string& path, size_t file_bytes)
-      : model_(model), path_(path),
-        unbacked_left_(std::max(kMaxUnbackedElements, kUnbackedElementsPerByte * file_bytes)) {}
+  Reader(const tinygltf::Model& model, const std::string& path, size_t file_bytes, const ResourceLimits& limits)
+      : model_(model), path_(path), limits_(limits),
+        unbacked_left_(std::max(limits.sparse, kUnbackedElementsPerByte * file_bytes)) {}
+
+  const ResourceLimits& limits() const { return limits_; }
 
   [[noreturn]] void fail(const std::string& why) const { throw InputError(path_, why); }
 
@@ -364,7 +365,7 @@ class Reader {
       if (count > unbacked_left_)
         fail(what + ": accessor " + std::to_string(index) + " without a bufferView claims " + std::to_string(count) +
              " elements, more than the " + std::to_string(unbacked_left_) +
-             " this file may still decode without data behind them");
+             " this file may still decode without data behind them " + raise_hint("sparse"));
       unbacked_left_ -= count;
       out.assign(count * ncomp, 0.0);
     }
@@ -394,6 +395,7 @@ class Reader {
  private:
   const tinygltf::Model& model_;
   const std::string& path_;
+  ResourceLimits limits_;
   mutable size_t unbacked_left_;
 };
 
@@ -536,8 +538,10 @@ struct Builder {
       for (size_t i = 1; i + 1 < idx.size(); ++i) tris.push_back({idx[0], idx[i], idx[i + 1]});
     }
     Mesh& mesh = result.mesh;
-    if (mesh.faces.size() + tris.size() > kMaxTriangles || mesh.positions.size() + nv > 3 * kMaxTriangles)
-      reader.fail("more than " + std::to_string(kMaxTriangles) + " triangles after instancing by nodes");
+    const size_t max_triangles = reader.limits().triangles;
+    if (mesh.faces.size() + tris.size() > max_triangles || mesh.positions.size() + nv > 3 * max_triangles)
+      reader.fail("more than " + std::to_string(max_triangles) + " triangles after instancing by nodes " +
+                  raise_hint("triangles"));
     // A mirroring transform turns counter-clockwise into clockwise: swap two corners to keep the outside out.
     const bool mirror = world.topLeftCorner<3, 3>().determinant() < 0;
     const int base = mesh.num_vertices();
@@ -581,8 +585,9 @@ struct Builder {
     for (int p : path)
       if (p == node) reader.fail("node hierarchy has a cycle through node " + std::to_string(node));
     if (static_cast<int>(path.size()) >= kMaxNodeDepth) reader.fail("node hierarchy deeper than 256 levels");
-    if (++node_visits > kMaxNodeVisits)
-      reader.fail("node hierarchy instances more than " + std::to_string(kMaxNodeVisits) + " nodes");
+    if (++node_visits > reader.limits().instances)
+      reader.fail("node hierarchy instances more than " + std::to_string(reader.limits().instances) + " nodes " +
+                  raise_hint("instances"));
     const tinygltf::Node& n = model.nodes[node];
     const Eigen::Matrix4d world = parent * node_matrix(n);
     if (!world.allFinite()) reader.fail("node " + std::to_string(node) + " has a non-finite transform");
@@ -666,7 +671,7 @@ ReadResult read_gltf(std::string_view bytes, bool binary, const ReadContext& con
     throw InputError(context.path, "invalid glTF: " + (err.empty() ? std::string("tinygltf refused it") : err));
   }
   ReadResult result;
-  Reader reader(model, context.path, bytes.size());
+  Reader reader(model, context.path, bytes.size(), context.limits);
   convert_materials(model, context, result);
   Builder builder{model, reader, result, {}};
   std::vector<int> path;

@@ -82,7 +82,7 @@ void read_mtl(ObjState& s, const std::string& reference) {
   }
   const std::string identity = std::filesystem::weakly_canonical(path, ec).string();
   if (!s.mtl_read.insert(ec ? path : identity).second) return;
-  std::string text = without_utf8_bom(read_whole_file(path));
+  std::string text = without_utf8_bom(read_whole_file(path, s.context.limits.file_bytes()));
   std::string mtl_prefix = reference;
   for (char& c : mtl_prefix)
     if (c == '\\') c = '/';

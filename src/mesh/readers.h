@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/resource_limits.h"
 #include "mesh/mesh.h"
 
 namespace flowfold::io {
@@ -30,6 +31,7 @@ Format detect_format(std::string_view bytes, const std::string& path);
 struct ReadContext {
   std::string path;    ///< the model file, for messages
   std::string folder;  ///< the model's folder; empty: every external reference is refused (fuzzing, tests)
+  ResourceLimits limits;  ///< the ceilings the reader checks before allocating (core/resource_limits.h)
 };
 
 /// What a reader found besides the mesh: things it skipped or could not use, for `flowfold info`.
@@ -47,8 +49,9 @@ ReadResult read_off(std::string_view bytes, const ReadContext& context);
 /// glTF JSON (`binary` false) or GLB (`binary` true), through tinygltf with our own file access and checks.
 ReadResult read_gltf(std::string_view bytes, bool binary, const ReadContext& context);
 
-/// Reads a whole file (refusing directories, devices and files over 2 GiB). \throw InputError naming `path`.
-std::string read_whole_file(const std::string& path);
+/// Reads a whole file, refusing directories, devices and files over `max_bytes` (the `file` ceiling).
+/// \throw InputError naming `path`.
+std::string read_whole_file(const std::string& path, uintmax_t max_bytes = ResourceLimits{}.file_bytes());
 
 /// Text saved as UTF-16 (with a byte order mark) becomes ASCII/UTF-8; other bytes are returned unchanged.
 std::string utf16_to_utf8(std::string bytes);

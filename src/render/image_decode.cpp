@@ -41,6 +41,7 @@ DecodedImage decode_png(const std::vector<unsigned char>& bytes, const ImageDeco
   }
   const uint64_t w = big_endian32(bytes.data() + 16), h = big_endian32(bytes.data() + 20);
   if (w == 0 || h == 0 || w > 32767 || h > 32767 || w * h > options.max_pixels) {
+    out.too_large = w > 0 && h > 0 && w <= 32767 && h <= 32767;
     out.error = "PNG of " + std::to_string(w) + " x " + std::to_string(h) + " pixels is beyond the limit of " +
                 std::to_string(options.max_pixels) + " pixels";
     return out;
@@ -120,6 +121,7 @@ struct JpegJob {
   jpeg_progress_mgr progress;
   cairo_surface_t* surface;
   bool adobe_cmyk;
+  bool too_large;  // refused by max_pixels alone
 };
 
 /// Returns false with err.message set; the caller destroys cinfo and the surface either way.
@@ -136,6 +138,7 @@ bool run_jpeg(JpegJob& job, const unsigned char* data, size_t size, size_t max_p
   jpeg_read_header(&job.cinfo, TRUE);
   const uint64_t w = job.cinfo.image_width, h = job.cinfo.image_height;
   if (w == 0 || h == 0 || w > 32767 || h > 32767 || w * h > max_pixels) {
+    job.too_large = w > 0 && h > 0 && w <= 32767 && h <= 32767;
     std::snprintf(job.err.message, sizeof job.err.message,
                   "JPEG of %llu x %llu pixels is beyond the limit of %llu pixels", static_cast<unsigned long long>(w),
                   static_cast<unsigned long long>(h), static_cast<unsigned long long>(max_pixels));
@@ -228,6 +231,7 @@ DecodedImage decode_jpeg(const std::vector<unsigned char>& bytes, bool attach_jp
   } else {
     if (job->surface) cairo_surface_destroy(job->surface);
     out.error = job->err.message[0] ? job->err.message : "corrupt JPEG";
+    out.too_large = job->too_large;
   }
   std::free(job);
   return out;

@@ -26,6 +26,8 @@ struct DecodedImage {
   /// True when `surface` holds the original JPEG as CAIRO_MIME_TYPE_JPEG (3- or 1-component baseline or
   /// progressive JPEG), so a PDF embeds the JPEG itself rather than re-compressed pixels.
   bool has_jpeg_mime = false;
+  /// The image was refused by ImageDecodeOptions::max_pixels alone (a larger ceiling would decode it).
+  bool too_large = false;
 };
 
 /// Decodes `bytes` (PNG or JPEG, told apart by their signature). Grayscale JPEGs become grey RGB; CMYK/YCCK

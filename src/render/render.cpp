@@ -446,7 +446,7 @@ RenderResult render_sheets(const Sheets& sheets, const Profile& profile, const s
   RenderResult result;
   std::unique_ptr<TexturePainter> textures;
   if (options.mesh) {
-    textures = std::make_unique<TexturePainter>(*options.mesh);
+    textures = std::make_unique<TexturePainter>(*options.mesh, options.limits);
     result.warnings = textures->warnings();
     if (!textures->any()) textures.reset();
   }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/resource_limits.h"
 #include "layout/sheets.h"
 #include "mesh/mesh.h"
 #include "render/guide.h"
@@ -30,6 +31,8 @@ struct RenderOptions {
   /// When set: its pages follow the sheets' (in the PDF, as more SVG/PNG files), and each piece name on the
   /// sheets sits on a tag of the piece's guide colour, so a builder matches sheet and guide.
   const AssemblyGuide* guide = nullptr;
+  /// The texture ceilings (image-mpixel, texture-mpixel) the painter keeps to.
+  ResourceLimits limits;
 };
 
 struct RenderResult {

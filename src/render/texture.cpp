@@ -182,10 +182,10 @@ double srgb_to_linear(double c) {
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
-TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
+TexturePainter::TexturePainter(const Mesh& mesh, const ResourceLimits& resource_limits) : mesh_(mesh) {
   // Only materials some face uses are decoded; each distinct image is decoded once, and tinted once per
   // distinct factor of the materials using it (materials sharing image and factor share the surface, and
-  // so the PDF object). All surfaces held together stay within kMaxTexturePixels.
+  // so the PDF object). All surfaces held together stay within the texture-mpixel ceiling.
   std::vector<char> used(mesh.materials.size(), 0);
   for (int m : mesh.face_material)
     if (m >= 0 && m < static_cast<int>(used.size())) used[m] = 1;
@@ -194,7 +194,7 @@ TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
     cairo_surface_t* plain = nullptr;  // decoded, untinted; owned here until handed to images_
     std::string error;
     bool decoded = false;
-    int over_budget = 0;  // materials whose tinted copy did not fit in kMaxTexturePixels
+    int over_budget = 0;  // materials whose tinted copy did not fit in the texture-mpixel ceiling
     std::string what;     // the image, for the warning
   };
   struct Tint {
@@ -204,7 +204,7 @@ TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
   };
   std::vector<Source> sources;
   std::vector<Tint> tints;
-  size_t pixels_left = kMaxTexturePixels;
+  size_t pixels_left = resource_limits.texture_pixels();
   auto pixels_of = [](cairo_surface_t* s) {
     return static_cast<size_t>(cairo_image_surface_get_width(s)) * static_cast<size_t>(cairo_image_surface_get_height(s));
   };
@@ -234,11 +234,14 @@ TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
       if (!embedded) file = read_texture_file(m.texture_path, error);
       if (error.empty()) {
         ImageDecodeOptions limits;
-        limits.max_pixels = std::min(limits.max_pixels, pixels_left);
+        limits.max_pixels = std::min(resource_limits.image_pixels(), pixels_left);
         // The JPEG itself can go into a PDF only untinted.
         DecodedImage img = decode_image(embedded ? m.texture_bytes : file, is_white(m.texture_factor), limits);
         if (!img.warning.empty()) warnings_.push_back(what + ": " + img.warning);
         error = img.error;
+        // Which ceiling refused it: the one image's, or what the earlier images left of the total.
+        if (img.too_large)
+          error += " " + raise_hint(resource_limits.image_pixels() <= pixels_left ? "image-mpixel" : "texture-mpixel");
         source.plain = img.surface;
         if (source.plain) pixels_left -= pixels_of(source.plain);
       }
@@ -281,7 +284,8 @@ TexturePainter::TexturePainter(const Mesh& mesh) : mesh_(mesh) {
     if (source.over_budget > 0)
       warnings_.push_back(source.what + ": " + std::to_string(source.over_budget) + " material" +
                           (source.over_budget == 1 ? "" : "s") + " showing it in other tints would take the textures "
-                          "past " + std::to_string(kMaxTexturePixels >> 20) + " megapixels; their base colour is used");
+                          "past " + std::to_string(resource_limits.texture_mpixel) + " megapixels; their base colour is used " +
+                          raise_hint("texture-mpixel"));
     if (!source.plain) continue;
     if (std::find(surfaces_.begin(), surfaces_.end(), source.plain) != surfaces_.end()) images_.push_back(source.plain);
     else cairo_surface_destroy(source.plain);

@@ -13,20 +13,20 @@
 #include <string>
 #include <vector>
 
+#include "core/resource_limits.h"
 #include "mesh/mesh.h"
 
 namespace flowfold {
-
-/// All decoded and tinted texture images of one painter together hold at most this many pixels (4 bytes
-/// each: 1 GiB); a texture past it is painted in its material's base colour, with a warning.
-constexpr size_t kMaxTexturePixels = size_t{256} << 20;
 
 class TexturePainter {
  public:
   /// Decodes the texture of every material a face uses (PNG or JPEG, embedded bytes or file), each image once. A texture that cannot be decoded
   /// (corrupt, truncated, too large, unreadable file) falls back to the base colour, with a one-line warning
   /// naming the file (or the material, for an embedded image).
-  explicit TexturePainter(const Mesh& mesh);
+  /// One image holds at most `limits.image_pixels()`, all decoded and tinted images of this painter together
+  /// at most `limits.texture_pixels()` (4 bytes each; 1 GiB by default): a texture past either is painted
+  /// in its material's base colour, with a warning naming the ceiling.
+  explicit TexturePainter(const Mesh& mesh, const ResourceLimits& limits = {});
   ~TexturePainter();
   TexturePainter(const TexturePainter&) = delete;
   TexturePainter& operator=(const TexturePainter&) = delete;
