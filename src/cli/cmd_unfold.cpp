@@ -193,7 +193,9 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
   if (budget.decimated) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " in %.2f s", budget.seconds);
+    const std::string cleaned = budget.cleanup.summary();
     parts.push_back("decimated from " + grouped(budget.from) + " to " + grouped(budget.to) + " faces" + buf +
+                    (cleaned.empty() ? "" : " after it " + cleaned) +
                     (budget.suggestion.empty() ? "" : " (" + budget.suggestion + ", --faces all keeps every face)"));
   }
   if (sheets.scale > 0) {
@@ -240,6 +242,7 @@ Run run_once(const Mesh& loaded, const UnfoldArgs& args, const UnfoldPolicyOptio
   if (run.budget.decimated)
     notes.push_back("decimated from " + grouped(run.budget.from) + " to " + grouped(run.budget.to) +
                     " faces to be cut by hand" +
+                    (run.budget.cleanup.changed() ? " (" + run.budget.cleanup.summary() + ")" : "") +
                     (run.budget.suggestion.empty() ? "" : "; more detail: " + run.budget.suggestion) +
                     ", --faces all keeps every face");
   run.sheets = lay_out_sheets(run.mesh, run.result.net, plan, args.layout, notes,

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "layout/paper.h"
 #include "mesh/decimate.h"
+#include "mesh/scan_cleanup.h"
 #include "mesh/validate.h"
 
 namespace flowfold::cli {
@@ -45,9 +46,11 @@ Mesh decimated(const Mesh& mesh, int target) {
   d.best_effort = true;
   Mesh out = decimate_mesh(mesh, d);
   // Kept sharp edges and seams can stop the collapses early on a noisy scan (every bump is a crease):
-  // then only the sharpest edges are kept.
-  if (out.num_faces() > 1.3 * target) {
-    d.feature_angle = 75;
+  // then only the sharpest edges are kept, and if even those stop it (a scan's creases and ridges: the
+  // Stanford dragon stayed at 1 426 faces for a target of 280), none: UV seams, materials and boundaries stay.
+  for (double angle : {75.0, 180.0}) {
+    if (out.num_faces() <= 1.3 * target) break;
+    d.feature_angle = angle;
     Mesh again = decimate_mesh(mesh, d);
     if (again.num_faces() < out.num_faces()) out = std::move(again);
   }
@@ -132,14 +135,17 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
     target = std::max(4, static_cast<int>(mesh.num_faces() * std::pow(printed / (kAim * o.min_edge), 2)));
   }
   if (target >= mesh.num_faces()) return mesh;
-  Mesh out = decimated(mesh, target);
+  // A scan's debris and pinholes would each stay on paper (a piece, an outline to cut round) and stop the
+  // decimater (every part keeps some faces, every hole its corners): a builder drops and closes them.
+  const Mesh source = o.faces == "auto" ? clean_scan(mesh, ScanCleanupOptions{}, report.cleanup) : mesh;
+  Mesh out = decimated(source, target);
   // The median edge grows more slowly than the square root rule says (collapses leave edges uneven):
   // correct from what came out, a few times at most, while the decimater still reaches its targets.
   for (int round = 0; o.faces == "auto" && round < 3; ++round) {
     const double reached = median_edge_length(out) * scale;
     if (!(reached > 0) || reached >= o.min_edge || out.num_faces() > 1.05 * target || target <= 4) break;
     target = std::max(4, static_cast<int>(target * std::pow(reached / (kAim * o.min_edge), 2)));
-    out = decimated(mesh, target);
+    out = decimated(source, target);
   }
   report.floored = o.faces == "auto" && out.num_faces() > 1.05 * target;
   report.decimated = out.num_faces() < mesh.num_faces();

@@ -8,6 +8,7 @@
 
 #include "layout/layout.h"
 #include "mesh/mesh.h"
+#include "mesh/scan_cleanup.h"
 
 namespace flowfold::cli {
 
@@ -33,6 +34,7 @@ struct FaceBudgetReport {
   /// a few faces each): fewer faces cannot be had this way, and a larger size is the way to longer edges.
   bool floored = false;
   std::string suggestion;        ///< e.g. "--height 300mm keeps about 2 560": a size with more detail
+  ScanCleanupReport cleanup;     ///< debris dropped and pinholes closed before decimating (`auto` only)
 };
 
 /// The paper scale (mm per model unit) the sheets will have, known before unfolding: from the size option,
