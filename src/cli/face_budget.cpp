@@ -20,6 +20,11 @@ namespace {
 constexpr double kFitCoverage = 0.30;
 // Decimation aims this much past --min-edge, so the median reached is at least --min-edge.
 constexpr double kAim = 1.08;
+// No collapse may leave a sliver longer than this × its height (unless it improves one): a sliver carries no
+// tab and no id. Measured with bench/buildable_defaults.py over ten real models (docs/benchmarks.md): at 5 the
+// decimater stops short, at 25 slivers come back (Wuson's tabs 90 % -> 56 %); 10 and 15 are best, 15 keeps
+// more detail.
+constexpr double kMaxAspect = 15;
 // The title block and footer take about this much of the printable height (mm).
 constexpr double kTitleAndFooter = 45;
 
@@ -43,6 +48,7 @@ Mesh decimated(const Mesh& mesh, int target) {
   DecimateOptions d;
   d.target_faces = target;
   d.keep_features = true;
+  d.max_aspect = kMaxAspect;
   d.best_effort = true;
   Mesh out = decimate_mesh(mesh, d);
   // Kept sharp edges and seams can stop the collapses early on a noisy scan (every bump is a crease):

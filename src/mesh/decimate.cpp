@@ -2,6 +2,7 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
 #include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <algorithm>
@@ -222,6 +223,11 @@ Mesh decimate_mesh(const Mesh& mesh, const DecimateOptions& options) {
   OpenMesh::Decimater::ModNormalFlippingT<OMesh>::Handle no_flips;
   decimater.add(quadric);
   decimater.add(no_flips);
+  OpenMesh::Decimater::ModAspectRatioT<OMesh>::Handle no_slivers;
+  if (options.max_aspect > 0) {
+    decimater.add(no_slivers);
+    decimater.module(no_slivers).set_aspect_ratio(static_cast<float>(options.max_aspect));
+  }
   ModCornerUvT<OMesh>::Handle corner_uv;
   if (options.keep_features) {
     decimater.add(corner_uv);

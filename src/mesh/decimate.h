@@ -19,6 +19,9 @@ struct DecimateOptions {
   /// Degrees of bend from flat that make an edge sharp. 60: a scan's noise bends its tiny faces by up to
   /// 40-50° (the bunny's 3 674 faces), and kept as features those leave dense short edges among large faces.
   double feature_angle = 60;
+  /// When > 0, no collapse may leave a triangle longer than this × its height unless it improves one
+  /// (OpenMesh's aspect-ratio module, binary): no slivers a tab or an id cannot sit on. 0: no such rule.
+  double max_aspect = 0;
   /// Return what was reached when the target cannot be met, instead of throwing.
   bool best_effort = false;
 };

@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "mesh/decimate.h"
 #include "mesh/generators.h"
@@ -46,4 +48,38 @@ TEST_CASE("decimation: too small a target is refused; a small mesh is returned a
   const Mesh same = decimate_mesh(small, {1000});
   CHECK(same.num_faces() == small.num_faces());
   CHECK(same.positions == small.positions);
+}
+
+TEST_CASE("decimation with max_aspect leaves no triangle longer than max_aspect times its height") {
+  // A stretched ellipsoid: plain quadric collapses along its long axis make long thin triangles.
+  const Mesh mesh = make_ellipsoid(4, 3.0, 1.0, 0.5);  // 5 120 faces
+  auto slivers = [](const Mesh& m, double limit, double& worst) {
+    int n = 0;
+    worst = 0;
+    for (const Triangle& t : m.faces) {
+      double longest = 0;
+      for (int k = 0; k < 3; ++k)
+        longest = std::max(longest, (m.positions[t[(k + 1) % 3]] - m.positions[t[k]]).norm());
+      const double height = 2 * face_area(m.positions, t) / longest;  // over the longest edge
+      const double aspect = longest / height;
+      worst = std::max(worst, aspect);
+      n += aspect > limit;
+    }
+    return n;
+  };
+  DecimateOptions o;
+  o.target_faces = 300;
+  o.best_effort = true;
+  double worst_plain = 0, worst_kept = 0;
+  const int plain = slivers(decimate_mesh(mesh, o), 15, worst_plain);
+  o.max_aspect = 15;
+  const Mesh kept = decimate_mesh(mesh, o);
+  const int fewer = slivers(kept, 15, worst_kept);
+  MESSAGE("slivers over 15: " << plain << " -> " << fewer << ", worst " << worst_plain << " -> " << worst_kept);
+  CHECK(plain > 0);
+  CHECK(fewer < plain);
+  CHECK(worst_kept <= 15 * 1.001);  // the input's triangles are all rounder than that
+  CHECK(kept.num_faces() <= 1.3 * 300);  // it still decimates
+  const Topology topo = build_topology(kept.num_vertices(), kept.faces);
+  for (const Edge& e : topo.edges) CHECK(e.sides.size() == 2);
 }
