@@ -253,16 +253,18 @@ ReadResult read_ply(std::string_view bytes, const ReadContext& context) {
         if (prop.list) {
           double n = body.value(prop.count_type);
           if (body.ascii()) body.at(e.name, i, prop.name, false);
-          if (n < 0 || n * (body.ascii() ? 2 : type_size(prop.type)) > static_cast<double>(body.remaining()))
-            throw InputError(path, "PLY " + e.name + " " + std::to_string(i) + ": list claims " +
-                                       std::to_string(static_cast<int64_t>(n)) + " items, more than the file holds");
+          // !(n >= 0) also refuses NaN, which no comparison below would catch (a fuzz find: 1e308 and nan
+          // were converted to an integer, undefined behaviour).
+          if (!(n >= 0) || n * (body.ascii() ? 2 : type_size(prop.type)) > static_cast<double>(body.remaining()))
+            throw InputError(path, "PLY " + e.name + " " + std::to_string(i) + ": list claims " + number_text(n) +
+                                       " items, more than the file holds");
           list_values.clear();
           for (int64_t j = 0; j < static_cast<int64_t>(n); ++j) list_values.push_back(body.value(prop.type));
           if (k == pidx) {
             for (double idx : list_values) {
               if (!(idx >= 0) || idx >= static_cast<double>(mesh.positions.size()))
                 throw InputError(path, "PLY face " + std::to_string(i) + ": vertex index " +
-                                           std::to_string(static_cast<int64_t>(idx)) + " out of range (" +
+                                           number_text(idx) + " out of range (" +
                                            std::to_string(mesh.positions.size()) + " vertices)");
               corners.push_back(static_cast<int>(idx));
             }

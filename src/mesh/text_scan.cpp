@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace flowfold::io {
 
@@ -54,6 +55,13 @@ std::optional<int64_t> parse_int(std::string_view s) {
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
   return v;
+}
+
+std::string number_text(double v) {
+  if (std::isfinite(v) && std::fabs(v) < 9e18 && v == std::trunc(v)) return std::to_string(static_cast<int64_t>(v));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 std::string printable(std::string_view s) {

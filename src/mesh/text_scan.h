@@ -20,6 +20,10 @@ bool next_line(std::string_view text, size_t& pos, std::string_view& line);
 std::optional<double> parse_double(std::string_view s);
 std::optional<int64_t> parse_int(std::string_view s);
 
+/// A number read from a file, for an error message: whole numbers as digits, anything a 64-bit integer cannot
+/// hold (1e308, nan, inf) as "%g" would print it. Converting those to an integer is undefined behaviour.
+std::string number_text(double v);
+
 /// `s` cut to 40 characters with control and non-ASCII bytes shown as '?', for error messages.
 std::string printable(std::string_view s);
 

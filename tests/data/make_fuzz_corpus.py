@@ -57,8 +57,10 @@ def mutate(data, rng):
 def main():
     out = os.path.join(HERE, "fuzz")
     os.makedirs(out, exist_ok=True)
+    # regress_*: inputs fuzz/smoke.sh found, committed by hand; they stay.
     for f in os.listdir(out):
-        os.remove(os.path.join(out, f))
+        if not f.startswith("regress_"):
+            os.remove(os.path.join(out, f))
     rng = Lcg(20261213)
     for seed in SEEDS:
         with open(os.path.join(HERE, seed), "rb") as f:

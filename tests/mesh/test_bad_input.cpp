@@ -51,6 +51,34 @@ TEST_CASE("a bad ASCII PLY value is named by its line, element, item and propert
   fs::remove(p);
 }
 
+TEST_CASE("PLY list counts and vertex indices no integer holds (1e308, nan, inf) are refused by their value") {
+  // fuzz/smoke.sh found it (tests/data/fuzz/regress_ply_list_count_1e308.ply.00): 1e308 was converted to an
+  // integer for the message, undefined behaviour (nan is no integer: refused as a value).
+  const fs::path p = fs::temp_directory_path() / ("flowfold_ply_huge_" + std::to_string(getpid()) + ".ply");
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n";
+  struct Case {
+    std::string face, says;
+  };
+  for (const Case& c : {Case{"1e308 0 1 2\n", "list claims 1e+308 items"}, Case{"nan 0 1 2\n", "bad PLY value \"nan\""},
+                        Case{"-inf 0 1 2\n", "list claims -inf items"}, Case{"inf 0 1 2\n", "list claims inf items"},
+                        Case{"3 0 1 1e308\n", "vertex index 1e+308 out of range"},
+                        Case{"3 0 nan 2\n", "bad PLY value \"nan\""},
+                        Case{"3 0 1 2.5e9\n", "vertex index 2500000000 out of range"}}) {
+    CAPTURE(c.face);
+    std::ofstream(p) << head << c.face;
+    try {
+      load_mesh(p.string());
+      FAIL("loaded");
+    } catch (const InputError& e) {
+      CHECK(e.file() == p.string());
+      CHECK(std::string(e.what()).find(c.says) != std::string::npos);
+    }
+  }
+  fs::remove(p);
+}
+
 TEST_CASE("a glTF whose buffer file is missing names the buffer and its file") {
   try {
     load_mesh(data_path("bad/gltf_buffer_missing.gltf"));
