@@ -44,21 +44,27 @@ int parse_count(const std::string& text) {
   throw UsageError("--faces takes a face count of at least 4, auto or all, got '" + text + "'");
 }
 
-Mesh decimated(const Mesh& mesh, int target) {
+// `mesh` decimated towards `target`, keeping sharp edges of more than `angle` degrees. Kept sharp edges and
+// seams can stop the collapses early on a noisy scan (every bump is a crease): then only the sharpest edges
+// are kept, and if even those stop it (a scan's creases and ridges: the Stanford dragon stayed at 1 426 faces
+// for a target of 280), none: UV seams, materials and boundaries stay. `angle` comes back as the one that
+// served, so the corrections that follow start there (each try decimates the whole mesh again).
+Mesh decimated(const Mesh& mesh, int target, double& angle) {
   DecimateOptions d;
   d.target_faces = target;
   d.keep_features = true;
   d.max_aspect = kMaxAspect;
   d.best_effort = true;
+  d.feature_angle = angle;
   Mesh out = decimate_mesh(mesh, d);
-  // Kept sharp edges and seams can stop the collapses early on a noisy scan (every bump is a crease):
-  // then only the sharpest edges are kept, and if even those stop it (a scan's creases and ridges: the
-  // Stanford dragon stayed at 1 426 faces for a target of 280), none: UV seams, materials and boundaries stay.
-  for (double angle : {75.0, 180.0}) {
-    if (out.num_faces() <= 1.3 * target) break;
-    d.feature_angle = angle;
+  for (double wider : {75.0, 180.0}) {
+    if (out.num_faces() <= 1.3 * target || wider <= angle) continue;
+    d.feature_angle = wider;
     Mesh again = decimate_mesh(mesh, d);
-    if (again.num_faces() < out.num_faces()) out = std::move(again);
+    if (again.num_faces() < out.num_faces()) {
+      out = std::move(again);
+      angle = wider;
+    }
   }
   ValidateOptions repair;
   validate_mesh(out, repair);  // drops a degenerate sliver a collapse may leave
@@ -144,14 +150,15 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   // A scan's debris and pinholes would each stay on paper (a piece, an outline to cut round) and stop the
   // decimater (every part keeps some faces, every hole its corners): a builder drops and closes them.
   const Mesh source = o.faces == "auto" ? clean_scan(mesh, ScanCleanupOptions{}, report.cleanup) : mesh;
-  Mesh out = decimated(source, target);
+  double angle = DecimateOptions{}.feature_angle;
+  Mesh out = decimated(source, target, angle);
   // The median edge grows more slowly than the square root rule says (collapses leave edges uneven):
   // correct from what came out, a few times at most, while the decimater still reaches its targets.
   for (int round = 0; o.faces == "auto" && round < 3; ++round) {
     const double reached = median_edge_length(out) * scale;
     if (!(reached > 0) || reached >= o.min_edge || out.num_faces() > 1.05 * target || target <= 4) break;
     target = std::max(4, static_cast<int>(target * std::pow(reached / (kAim * o.min_edge), 2)));
-    out = decimated(source, target);
+    out = decimated(source, target, angle);
   }
   report.floored = o.faces == "auto" && out.num_faces() > 1.05 * target;
   report.decimated = out.num_faces() < mesh.num_faces();
