@@ -1,7 +1,11 @@
 #pragma once
-// The engine's net checks, applied to a net of whatever shape it unfolded (the input or an approximation).
+// The engine's net checks, applied to a net of whatever shape it unfolded (the input or an approximation),
+// and the policy options the approximation tests run with.
 #include <doctest/doctest.h>
 
+#include <cstdint>
+
+#include "approx/policy.h"
 #include "mesh/topology.h"
 #include "unfold/net_check.h"
 
@@ -17,6 +21,17 @@ inline void check_is_net_of_its_shape(const Mesh& mesh, const Topology& topo, co
   CHECK(check.ok);
   CHECK(check.overlaps == 0);
   CHECK(net.overlaps == 0);
+}
+
+/// The main job's route with iteration budgets only, so runs are reproducible whatever the machine's load.
+inline UnfoldPolicyOptions by_iterations(std::uint64_t seed, long iterations) {
+  UnfoldPolicyOptions o;
+  o.tabu.seed = seed;
+  o.tabu.time_limit = 0;
+  o.tabu.max_iterations = iterations;
+  o.approx_time_limit = 0;
+  o.step_max_iterations = 500;
+  return o;
 }
 
 }  // namespace flowfold::test

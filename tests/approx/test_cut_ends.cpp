@@ -19,13 +19,8 @@ using flowfold::test::check_is_net_of_its_shape;
 
 namespace {
 
-UnfoldPolicyOptions by_iterations(std::uint64_t seed, double end_cost) {
-  UnfoldPolicyOptions o;
-  o.tabu.seed = seed;
-  o.tabu.time_limit = 0;
-  o.tabu.max_iterations = 50000;
-  o.approx_time_limit = 0;
-  o.step_max_iterations = 500;
+UnfoldPolicyOptions with_end_cost(std::uint64_t seed, double end_cost) {
+  UnfoldPolicyOptions o = test::by_iterations(seed, 50000);
   o.cut_end_cost = end_cost;
   return o;
 }
@@ -38,7 +33,7 @@ struct Ends {
 
 Ends unfold_ends(const Mesh& mesh, std::uint64_t seed, double end_cost) {
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-  const UnfoldOutcome out = unfold_mesh(mesh, topo, by_iterations(seed, end_cost));
+  const UnfoldOutcome out = unfold_mesh(mesh, topo, with_end_cost(seed, end_cost));
   REQUIRE(out.overlap_free);
   check_is_net_of_its_shape(mesh, topo, out.net);
   CHECK(out.polish.cost_after <= out.polish.cost_before);

@@ -14,20 +14,10 @@
 #include "unfold/net_json.h"
 
 using namespace flowfold;
+using flowfold::test::by_iterations;
 using flowfold::test::check_is_net_of_its_shape;
 
 namespace {
-
-// Iteration budgets only, so runs are reproducible whatever the machine's load.
-UnfoldPolicyOptions by_iterations(std::uint64_t seed, long iterations) {
-  UnfoldPolicyOptions o;
-  o.tabu.seed = seed;
-  o.tabu.time_limit = 0;
-  o.tabu.max_iterations = iterations;
-  o.approx_time_limit = 0;
-  o.step_max_iterations = 500;
-  return o;
-}
 
 struct Run {
   UnfoldOutcome outcome;
