@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
 """Seams before and after keeping flat faces whole and polishing (issue 17), on real models.
 
-  python3 bench/flat_seams.py FLOWFOLD MODELS_DIR [RUNS] [--blender]
+  python3 bench/flat_seams.py FLOWFOLD MODELS_DIR [RUNS] [--blender] [--baseline OTHER_FLOWFOLD] [--models A,B]
 
 For each model: `flowfold unfold MODEL --net-json` with `--flat-faces cut --no-polish` (before: every triangle
 free, no polishing) and with the defaults (after), RUNS runs each, alternating. Prints the flat-cut share of the
 cut length, glued edges, total cut length over sqrt(surface area), flat cuts and the median seconds.
+
+--baseline adds a row for another build's defaults (the same model, runs alternating with the others), for
+the before/after of a change; --models keeps the models whose path contains one of the words.
 
 With --blender, Blender's Export Paper Model unfolds the very mesh flowfold unfolded (the welded triangles of the
 "after" net's `mesh`, written as OBJ) once, right after flowfold's runs (bench/blender_seams.py, under `nice`),
@@ -127,28 +130,45 @@ def run(flowfold, model, extra, out):
         return json.load(f), seconds
 
 
+def option(args, name):
+    """The value of `name VALUE` in args (removed from them), or None."""
+    if name not in args:
+        return None
+    i = args.index(name)
+    value = args[i + 1]
+    del args[i:i + 2]
+    return value
+
+
 def main():
     args = [a for a in sys.argv[1:] if a != "--blender"]
     blender = "--blender" in sys.argv[1:]
+    baseline = option(args, "--baseline")
+    only = option(args, "--models")
     flowfold, models_dir = args[0], args[1]
     runs = int(args[2]) if len(args) > 2 else 3
-    variants = [("before", ["--flat-faces", "cut", "--no-polish"]), ("after", []), ("after, no polish", ["--no-polish"])]
+    variants = [("before", flowfold, ["--flat-faces", "cut", "--no-polish"]), ("after", flowfold, []),
+                ("after, no polish", flowfold, ["--no-polish"])]
+    if baseline:  # another build's defaults, for the before/after of a change
+        variants.insert(1, ("baseline build", baseline, []))
     print("| model | faces | flat faces | variant | flat cuts | cuts bending < %.1f° | flat share of cut length | glued edges | cut length / sqrt(area) | s (median of %d) |" % (FLAT_DEGREES, runs))
     print("| --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: |", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         for rel in MODELS:
+            if only and not any(word in rel for word in only.split(",")):
+                continue
             model = os.path.join(models_dir, rel)
             if not os.path.exists(model):
                 continue
             out = os.path.join(tmp, "net.json")
-            times = {name: [] for name, _ in variants}
+            times = {name: [] for name, _, _ in variants}
             nets = {}
             for _ in range(runs):
-                for name, extra in variants:
-                    net, s = run(flowfold, model, extra, out)
+                for name, binary, extra in variants:
+                    net, s = run(binary, model, extra, out)
                     times[name].append(s)
                     nets[name] = net
-            for name, _ in variants:
+            for name, _, _ in variants:
                 net = nets[name]
                 if net is None:
                     print("| %s | | | %s | failed | | | | | |" % (os.path.basename(rel), name))
@@ -158,8 +178,9 @@ def main():
                 bend_flat, length = bend_flat_cuts(net)
                 if abs(length - seams["cut_length"]) > 1e-6 * max(1.0, length):
                     sys.exit("%s: cut length %g counted here, %g in the net" % (rel, length, seams["cut_length"]))
+                label = name + (", %d overlaps" % net["overlaps"] if net["overlaps"] else "")
                 print("| %s | %d | %d | %s | %d | %d | %.1f %% | %d | %.2f | %.2f |" % (
-                    os.path.basename(rel), net["source"]["faces"], seams["flat_faces"], name, seams["flat_cuts"],
+                    os.path.basename(rel), net["source"]["faces"], seams["flat_faces"], label, seams["flat_cuts"],
                     bend_flat, 100 * share, seams["glued_edges"], seams["cut_length"] / math.sqrt(surface_area(net)),
                     statistics.median(times[name])), flush=True)
             if blender and nets["after"] is not None:

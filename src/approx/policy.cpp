@@ -232,7 +232,8 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
       TabuOptions fallback = options.tabu;
       if (options.progress) fallback.progress = options.progress;
       if (fallback.time_limit > 0) fallback.time_limit = options.tabu.time_limit - seconds_since(t0);
-      out.flat_faces_cut = free_flat_faces_where_needed(mesh, fallback, options.flat, out.net, piece_overlaps, out.notes);
+      out.flat_faces_cut = free_flat_faces_where_needed(mesh, fallback, options.flat, options.polish_seams, out.net,
+                                                         piece_overlaps, out.notes);
       out.overlap_free = out.net.overlaps == 0;
     }
   }

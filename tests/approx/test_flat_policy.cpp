@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "approx/policy.h"
 #include "mesh/generators.h"
@@ -64,6 +65,61 @@ TEST_CASE("flat policy: the genus-2 slab has no net with its holed top and botto
   bool said = false;
   for (const std::string& note : r.outcome.notes) said |= note.find("flat faces") != std::string::npos;
   CHECK(said);
+}
+
+namespace {
+
+// A 5×5×2 block of voxels with a 3×3×1 pocket in its top: the pocket's floor hangs off one of its walls and
+// lands, unfolded, a wall's depth past the opening, on the top itself, so the top (a square annulus) cannot stay
+// whole.
+Mesh make_pocketed_block() {
+  std::vector<char> occ(5 * 5 * 2, 1);
+  for (int y = 1; y <= 3; ++y)
+    for (int x = 1; x <= 3; ++x) occ[(1 * 5 + y) * 5 + x] = 0;
+  return make_voxel_surface(5, 5, 2, occ);
+}
+
+// The seam edges the run's note says the cut across may open ("... (N edges may be cut)"), or -1.
+int edges_may_be_cut(const std::vector<std::string>& notes) {
+  for (const std::string& note : notes) {
+    const auto at = note.find(" edges may be cut)");
+    if (at == std::string::npos) continue;
+    const auto open = note.rfind('(', at);
+    if (open != std::string::npos) return std::stoi(note.substr(open + 1, at - open - 1));
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("flat policy: a flat face that cannot stay whole is cut once across, not freed") {
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  meshes.emplace_back("pocketed block", make_pocketed_block());
+  meshes.emplace_back("genus-2 slab", make_double_torus());
+  for (const auto& [name, mesh] : meshes) {
+    CAPTURE(name);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      CAPTURE(seed);
+      const Run r = unfold_checked(mesh, by_iterations(seed, 20000));
+      REQUIRE(r.outcome.flat_faces_cut == 1);
+      CHECK(r.figures.flat_cuts > 0);
+      // Cut across: every flat cut is one of the seam's edges, not anywhere in the freed faces.
+      const int seam = edges_may_be_cut(r.outcome.notes);
+      CHECK(seam > 0);
+      CHECK(r.figures.flat_cuts <= seam);
+      // Against every triangle free (the same budget, no polishing): fewer cuts across flat faces.
+      UnfoldPolicyOptions free = by_iterations(seed, 20000);
+      free.keep_flat_faces = false;
+      free.polish_seams = false;
+      const Run all_free = unfold_checked(mesh, free);
+      MESSAGE(name << " seed " << seed << ": flat cuts " << r.figures.flat_cuts << " cut across (seam of " << seam
+                   << " edges), " << all_free.figures.flat_cuts << " with every triangle free");
+      CHECK(r.figures.flat_cuts < all_free.figures.flat_cuts);
+      // Reproducible.
+      const Run again = unfold_checked(mesh, by_iterations(seed, 20000));
+      CHECK(net_to_json(mesh, again.outcome.net) == net_to_json(mesh, r.outcome.net));
+    }
+  }
 }
 
 TEST_CASE("flat policy: seam polishing keeps nets overlap-free, never raises the cut cost, and repeats itself") {
