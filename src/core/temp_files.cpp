@@ -14,10 +14,12 @@ namespace {
 
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
-// Heap copies of the paths, read by the handler with only unlink(): async-signal-safe.
+// Heap copies of the paths, read by the handler with only unlink(): async-signal-safe. Never destroyed: a
+// signal may arrive while the process exits, after static destructors ran (under ASan that read of a freed
+// vector deadlocked the run in LeakSanitizer's exit check).
 std::vector<char*>& registry() {
-  static std::vector<char*> paths;
-  return paths;
+  static std::vector<char*>* paths = new std::vector<char*>();
+  return *paths;
 }
 
 std::mutex& registry_mutex() {
