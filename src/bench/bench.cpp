@@ -67,8 +67,8 @@ void validate_options(const BenchOptions& o) {
   if (o.methods.empty()) throw UsageError("--methods is empty");
   std::set<std::string> seen;
   for (const std::string& m : o.methods) {
-    if (std::find(study_methods().begin(), study_methods().end(), m) == study_methods().end())
-      throw UsageError("unknown bench method '" + m + "' (tabu, ccf0, ccf1, ccf2, cmcf, iif, enaf, aef)");
+    if (std::find(bench_methods().begin(), bench_methods().end(), m) == bench_methods().end())
+      throw UsageError("unknown bench method '" + m + "' (tabu, tabu-plain, ccf0, ccf1, ccf2, cmcf, iif, enaf, aef)");
     if (!seen.insert(m).second) throw UsageError("method '" + m + "' listed twice");
   }
   if (o.resolutions.empty()) throw UsageError("--faces is empty");
@@ -88,6 +88,12 @@ using Clock = std::chrono::steady_clock;
 BenchRow evaluate(const Mesh& mesh, const Topology& topo, const RunSpec& spec, const BenchOptions& o, BenchRow row) {
   UnfoldPolicyOptions p;
   p.method = spec.method;
+  if (spec.method == "tabu-plain") {  // the paper's Tabu Unfolding, as `--method tabu-plain --flat-faces cut --no-polish`
+    p.method = "tabu";
+    p.tabu = TabuOptions{};
+    p.keep_flat_faces = false;
+    p.polish_seams = false;
+  }
   p.tabu.seed = spec.seed;
   p.tabu.time_limit = o.time_limit;
   p.approx_time_limit = o.time_limit;

@@ -23,17 +23,6 @@ bool is_mesh_file(const fs::path& p) {
   return ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".off" || ext == ".gltf" || ext == ".glb";
 }
 
-// The paper's constraints, in the order a user would fix them; empty when the model is kept.
-std::string rejection(const MeshReport& r) {
-  if (!r.unfoldable()) return r.problem();
-  if (r.boundary_edges > 0)
-    return "open: " + std::to_string(r.boundary_edges) + " boundary edges in " + std::to_string(r.boundary_loops) +
-           " loops";
-  if (r.components.size() != 1) return std::to_string(r.components.size()) + " components";
-  if (r.components[0].genus != 0) return "genus " + std::to_string(r.components[0].genus);
-  return {};
-}
-
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
@@ -42,6 +31,16 @@ std::string csv_field(const std::string& s) {
 }
 
 }  // namespace
+
+std::string corpus_rejection(const MeshReport& r) {
+  if (!r.unfoldable()) return r.problem();
+  if (r.boundary_edges > 0)
+    return "open: " + std::to_string(r.boundary_edges) + " boundary edges in " + std::to_string(r.boundary_loops) +
+           " loops";
+  if (r.components.size() != 1) return std::to_string(r.components.size()) + " components";
+  if (r.components[0].genus != 0) return "genus " + std::to_string(r.components[0].genus);
+  return {};
+}
 
 CorpusScan scan_corpus(const std::string& dir, const ProgressCallback& progress, int jobs) {
   std::error_code ec;
@@ -68,7 +67,7 @@ CorpusScan scan_corpus(const std::string& dir, const ProgressCallback& progress,
       try {
         Mesh mesh = load_mesh(files[i].second);
         const MeshReport report = validate_mesh(mesh);
-        v.reason = rejection(report);
+        v.reason = corpus_rejection(report);
         v.faces = mesh.num_faces();
       } catch (const Error& e) {
         v.reason = e.what();

@@ -6,6 +6,7 @@
 
 #include "bench/run_list.h"
 #include "core/progress.h"
+#include "mesh/validate.h"
 
 namespace flowfold::bench {
 
@@ -18,6 +19,10 @@ struct CorpusScan {
   std::vector<CorpusModel> accepted;  ///< sorted by name (byte order), so every shard sees the same list
   std::vector<RejectedModel> rejected;
 };
+
+/// Why the paper's filter leaves a validated model out, in the order a user would fix it ("open: 24 boundary
+/// edges in 1 loops", "2 components", "genus 1", or the reason it cannot be unfolded); empty when it is kept.
+std::string corpus_rejection(const MeshReport& report);
 
 /// Every file under `dir` (recursively) with a mesh extension (.obj .stl .ply .off .gltf .glb, any case),
 /// loaded with load_mesh and checked by validate_mesh (with its safe repairs), `jobs` files at a time.

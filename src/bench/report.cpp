@@ -36,6 +36,9 @@ double quantile(std::vector<double> v, double q) {
   return v[i] + (h - static_cast<double>(i)) * (v[i + 1] - v[i]);
 }
 
+// Tabu has no reverse walk: no accumulated overlaps, no approximations.
+bool is_tabu(const std::string& method) { return method == "tabu" || method == "tabu-plain"; }
+
 CellStats stats_of(const std::string& method, int resolution, const std::vector<const BenchRow*>& rows) {
   CellStats c;
   c.method = method;
@@ -62,7 +65,7 @@ CellStats stats_of(const std::string& method, int resolution, const std::vector<
   c.time_median = quantile(time, 0.5);
   c.time_q25 = quantile(time, 0.25);
   c.time_q75 = quantile(time, 0.75);
-  c.overlaps_median = method == "tabu" ? kNaN : quantile(overlaps, 0.5);
+  c.overlaps_median = is_tabu(method) ? kNaN : quantile(overlaps, 0.5);
   c.hausdorff = mean(hausdorff);
   return c;
 }
@@ -119,7 +122,7 @@ std::vector<CellStats> aggregate(const std::vector<BenchRow>& rows) {
     methods.insert(r.method);
   }
   std::vector<std::string> order;
-  for (const std::string& m : study_methods())
+  for (const std::string& m : bench_methods())
     if (methods.count(m)) order.push_back(m);
   for (const std::string& m : methods)
     if (std::find(order.begin(), order.end(), m) == order.end()) order.push_back(m);
@@ -166,7 +169,7 @@ ReportSummary write_report(const std::string& results_dir, const std::string& ou
     std::vector<PlotSeries> series;
     for (const CellStats& c : stats) {
       if (c.resolution == 0) continue;
-      if (fig.flows_only && c.method == "tabu") continue;
+      if (fig.flows_only && is_tabu(c.method)) continue;
       if (series.empty() || series.back().name != c.method) {
         series.push_back({c.method, {}, {}, {}, {}, -1});
         // The method's place among all methods of the results: the same colour in every figure.

@@ -17,6 +17,11 @@ const std::vector<std::string>& study_methods() {
   return m;
 }
 
+const std::vector<std::string>& bench_methods() {
+  static const std::vector<std::string> m = {"tabu", "tabu-plain", "ccf0", "ccf1", "ccf2", "cmcf", "iif", "enaf", "aef"};
+  return m;
+}
+
 std::vector<RunSpec> make_run_list(const std::vector<CorpusModel>& models, const std::vector<int>& resolutions,
                                    const std::vector<std::string>& methods, const std::vector<std::uint64_t>& seeds) {
   std::vector<int> sorted = resolutions;

@@ -12,6 +12,9 @@ namespace flowfold::bench {
 const std::vector<int>& default_resolutions();
 /// The eight methods of the study: Tabu Unfolding and the pipeline with each of the seven flows.
 const std::vector<std::string>& study_methods();
+/// Every method `flowfold bench` runs, in report order: the study's eight and "tabu-plain", the paper's Tabu
+/// (Steepest Edge start, none of our additions, every triangle free, no seam polishing) beside "tabu", ours.
+const std::vector<std::string>& bench_methods();
 
 /// One accepted corpus model: its name (path relative to the corpus) and face count after validation.
 struct CorpusModel {

@@ -55,7 +55,7 @@ std::function<int()> setup_bench(CLI::App& app, const GlobalOptions& global) {
   CLI::App* cmd = app.add_subcommand("bench", "Run the paper's evaluation on a corpus folder (see docs/bench.md)");
   cmd->add_option("corpus", a->corpus, "Folder of models (searched recursively)");
   cmd->add_option("-o,--out", a->out, "Results folder (results.jsonl, results.csv, corpus.csv, bench.json)");
-  cmd->add_option("--methods", a->methods, "Comma-separated: tabu,ccf0,ccf1,ccf2,cmcf,iif,enaf,aef")->capture_default_str();
+  cmd->add_option("--methods", a->methods, "Comma-separated: tabu,ccf0,ccf1,ccf2,cmcf,iif,enaf,aef; also tabu-plain (the paper's Tabu)")->capture_default_str();
   cmd->add_option("--faces", a->faces, "Resolutions, comma-separated (default 100,200,400,600,800,1000,1250,1500,1750,2000)");
   cmd->add_option("--time-limit", a->time_limit, "Seconds per run (Tabu, or the whole approximation pipeline)")
       ->capture_default_str();

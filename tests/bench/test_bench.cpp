@@ -11,9 +11,15 @@
 #include <set>
 
 #include "bench/bench.h"
+#include "approx/policy.h"
 #include "bench/corpus.h"
+#include "bench/report.h"
 #include "bench_test_util.h"
 #include "core/error.h"
+#include "mesh/decimate.h"
+#include "mesh/topology.h"
+#include "mesh/validate.h"
+#include "unfold/metrics.h"
 
 using namespace flowfold;
 using namespace flowfold::bench;
@@ -205,6 +211,43 @@ TEST_CASE("resume after killing the process that runs the bench") {
   CHECK(after.duplicates == 0);
   CHECK(after.bad_lines == 0);
   CHECK(rows_without_time(after.rows) == rows_without_time(reference_rows()));
+}
+
+TEST_CASE("tabu-plain runs the paper's Tabu beside ours: the row is what that unfolding gives") {
+  const std::string corpus = tiny_corpus();
+  BenchOptions o = tiny_options(fresh_dir("plain"));
+  o.methods = {"tabu", "tabu-plain"};
+  o.resolutions = {100};
+  run_bench(corpus, o);
+  const auto rows = read_results(o.out_dir).rows;
+  REQUIRE(rows.size() == 2 * 2);
+  for (const BenchRow& r : rows) {
+    if (r.method != "tabu-plain") continue;
+    // The same unfolding made directly: the paper's Tabu (TabuOptions{}: Steepest Edge start, none of our
+    // additions), every triangle free, no polishing, on the model decimated as the bench does.
+    const Mesh full = load_valid_mesh(corpus + "/" + r.model);
+    const Mesh mesh = decimate_mesh(full, {100});
+    UnfoldPolicyOptions p;
+    p.method = "tabu";
+    p.tabu = TabuOptions{};
+    p.tabu.seed = r.seed;
+    p.tabu.time_limit = 0.0;
+    p.tabu.max_iterations = o.iterations;
+    p.keep_flat_faces = false;
+    p.polish_seams = false;
+    const UnfoldOutcome direct = unfold_mesh(mesh, build_topology(mesh.num_vertices(), mesh.faces), p);
+    CHECK(r.faces == mesh.num_faces());
+    CHECK(r.iterations == direct.iterations);
+    CHECK(r.outcome == (direct.overlap_free ? Outcome::kNet : Outcome::kFailed));
+    CHECK(r.accumulated_overlaps == 0);
+    if (r.outcome == Outcome::kNet) CHECK(r.coverage == doctest::Approx(net_metrics(direct.net).coverage));
+  }
+  // The report keeps the two Tabus apart, tabu-plain right after tabu.
+  const std::vector<CellStats> stats = aggregate(rows);
+  REQUIRE(stats.size() == 4);  // per method: resolution 100 and "all"
+  CHECK(stats[0].method == "tabu");
+  CHECK(stats[2].method == "tabu-plain");
+  CHECK(std::isnan(stats[2].overlaps_median));  // no reverse walk
 }
 
 TEST_CASE("bad bench options are usage errors") {

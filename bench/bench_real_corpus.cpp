@@ -1,0 +1,177 @@
+// Prepares a real-model corpus for `flowfold bench` (the paper's study, §5) from the fetched test models
+// (tests/fetch-test-models.sh): every mesh file under SOURCE that passes the study's filter (closed, manifold, one
+// component, genus 0; bench/corpus.h), and the scans that pass it once cleaned as a builder would (debris
+// dropped, pinholes closed: mesh/scan_cleanup.h), written as OBJ into OUT. Models below the smallest resolution
+// (--min-faces) are left out (no resolution of the study applies to them), copies of a model already kept are
+// left out (the test packages hold one cube in 27 files), and models above --max-faces are decimated once to
+// --max-faces (a "decimated copy", so the bench does not decimate a 100 000-face scan at every resolution).
+// OUT/prepared.csv lists every file with what was done and why. Deterministic: same SOURCE, same OUT.
+// Usage: bench_real_corpus SOURCE OUT [--min-faces 100] [--max-faces 20000] [--no-cleanup] [--fill-holes EDGES]
+//   --fill-holes EDGES: the cleanup also closes boundary loops of up to EDGES edges whatever their size (a scan's
+//   open base); without it only pinholes (mesh/scan_cleanup.h's defaults).
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bench/corpus.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "mesh/decimate.h"
+#include "mesh/obj_writer.h"
+#include "mesh/scan_cleanup.h"
+#include "mesh/validate.h"
+
+using namespace flowfold;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_mesh_file(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".off" || ext == ".gltf" || ext == ".glb";
+}
+
+// Same surface, same key: positions and faces as their bytes (the validated mesh), so copies in other formats
+// of one model read identically and count once.
+std::string surface_key(const Mesh& m) {
+  std::string key(reinterpret_cast<const char*>(m.positions.data()), m.positions.size() * sizeof(Vec3));
+  key.append(reinterpret_cast<const char*>(m.faces.data()), m.faces.size() * sizeof(m.faces[0]));
+  return std::to_string(std::hash<std::string>{}(key)) + ":" + std::to_string(m.num_faces());
+}
+
+// "assimp-testmodels/root/usr/share/assimp/models/OBJ/empty_mat.obj" -> "assimp-testmodels/empty_mat_obj.obj"
+std::string output_name(const std::string& relative) {
+  const fs::path p(relative);
+  const std::string top = p.begin()->string();
+  std::string ext = p.extension().string();
+  if (!ext.empty()) ext = "_" + ext.substr(1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return top + "/" + p.stem().string() + ext + ".obj";
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+struct Options {
+  std::string source, out;
+  int min_faces = 100, max_faces = 20000;
+  bool cleanup = true;
+  int fill_edges = 0;  ///< also close boundary loops of up to this many edges, of any perimeter (0: pinholes only)
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--min-faces" && i + 1 < argc) o.min_faces = std::atoi(argv[++i]);
+    else if (a == "--max-faces" && i + 1 < argc) o.max_faces = std::atoi(argv[++i]);
+    else if (a == "--no-cleanup") o.cleanup = false;
+    else if (a == "--fill-holes" && i + 1 < argc) o.fill_edges = std::atoi(argv[++i]);
+    else if (!a.empty() && a[0] != '-') positional.push_back(a);
+    else {
+      std::fprintf(stderr, "bench_real_corpus: unknown option %s\n", a.c_str());
+      std::exit(2);
+    }
+  }
+  if (positional.size() != 2 || o.min_faces < 4 || o.max_faces < o.min_faces) {
+    std::fprintf(stderr, "usage: bench_real_corpus SOURCE OUT [--min-faces N] [--max-faces N] [--no-cleanup] [--fill-holes EDGES]\n");
+    std::exit(2);
+  }
+  o.source = positional[0];
+  o.out = positional[1];
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(o.source, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec) && is_mesh_file(it->path()))
+      files.push_back(fs::relative(it->path(), o.source, ec).generic_string());
+  if (ec || files.empty()) {
+    std::fprintf(stderr, "bench_real_corpus: %s: no mesh files (%s)\n", o.source.c_str(), ec.message().c_str());
+    return 3;
+  }
+  std::sort(files.begin(), files.end());
+  fs::create_directories(o.out, ec);
+  std::map<std::string, std::string> kept;  // surface key -> the file it was first read from
+  std::string csv = "source,faces,status,output,output_faces,note\n";
+  int written = 0;
+  for (const std::string& rel : files) {
+    std::string status, note, output;
+    int faces = 0, out_faces = 0;
+    try {
+      Mesh mesh = load_mesh((fs::path(o.source) / rel).string());
+      MeshReport report = validate_mesh(mesh);
+      faces = mesh.num_faces();
+      std::string why = bench::corpus_rejection(report);
+      if (!why.empty() && o.cleanup && report.unfoldable()) {
+        ScanCleanupReport cleaned;
+        ScanCleanupOptions co;
+        if (o.fill_edges > 0) {
+          co.hole_edges = std::max(co.hole_edges, o.fill_edges);
+          co.hole_perimeter = 1e9;  // any size: a scan's open base, a model's missing cap
+        }
+        Mesh clean = clean_scan(mesh, co, cleaned);
+        if (cleaned.changed()) {
+          MeshReport again = validate_mesh(clean);
+          const std::string after = bench::corpus_rejection(again);
+          note = "cleaned: " + cleaned.summary();
+          if (after.empty()) {
+            mesh = std::move(clean);
+            why.clear();
+          } else {
+            why += "; cleaned: " + after;
+          }
+        }
+      }
+      const std::string key = why.empty() ? surface_key(mesh) : std::string();
+      if (!why.empty()) {
+        status = "rejected";
+        note = note.empty() ? why : note + "; " + why;
+      } else if (mesh.num_faces() < o.min_faces) {
+        status = "too small";
+        note = std::to_string(mesh.num_faces()) + " faces, below --min-faces " + std::to_string(o.min_faces);
+      } else if (kept.count(key)) {
+        status = "copy";
+        note = "same surface as " + kept[key];
+      } else {
+        kept.emplace(key, rel);
+        if (mesh.num_faces() > o.max_faces) {
+          mesh = decimate_mesh(mesh, {o.max_faces});
+          note += std::string(note.empty() ? "" : "; ") + "decimated once to " + std::to_string(o.max_faces);
+        }
+        output = output_name(rel);
+        fs::create_directories((fs::path(o.out) / output).parent_path(), ec);
+        write_obj((fs::path(o.out) / output).string(), mesh, "from " + rel + " by bench_real_corpus");
+        out_faces = mesh.num_faces();
+        status = "kept";
+        ++written;
+      }
+    } catch (const Error& e) {
+      status = "rejected";
+      note = e.what();
+    }
+    csv += csv_field(rel) + "," + (faces ? std::to_string(faces) : "") + "," + status + "," + output + "," +
+           (out_faces ? std::to_string(out_faces) : "") + "," + csv_field(note) + "\n";
+    std::fprintf(stderr, "%-10s %s%s%s\n", status.c_str(), rel.c_str(), note.empty() ? "" : ": ", note.c_str());
+  }
+  write_file_atomically((fs::path(o.out) / "prepared.csv").string(), csv);
+  std::fprintf(stderr, "bench_real_corpus: %d models written to %s (list: prepared.csv)\n", written, o.out.c_str());
+  return written > 0 ? 0 : 1;
+}
