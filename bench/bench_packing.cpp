@@ -5,7 +5,8 @@
 // `--oversize split` at each height by the skyline, shelf and nesting packers and by the default (the fewest
 // pages of the three). Per packer: pages, paper use (faces and tabs over the pages' printable area) and
 // the layout's seconds (median of R runs, default 3). `--decimated` writes the decimated model, so that
-// other tools (bench/blender_paper_model.py) can lay out the very same faces.
+// other tools (bench/blender_paper_model.py) can lay out the very same faces. `--pdf DIR` writes the default
+// packer's layouts, with the compact and the bottom-up split, as DIR/HEIGHTmm-default.pdf, -bottom-up.pdf.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,10 +17,12 @@
 
 #include "approx/policy.h"
 #include "layout/layout.h"
+#include "layout/split.h"
 #include "mesh/decimate.h"
 #include "mesh/obj_writer.h"
 #include "mesh/topology.h"
 #include "mesh/validate.h"
+#include "render/render.h"
 
 using namespace flowfold;
 
@@ -49,10 +52,32 @@ double paper_use(const Sheets& sheets, double margin) {
   return printable > 0 ? ink / printable : 0;
 }
 
+/// Median outline length / sqrt(area) of the parts of the pieces that were split (0 when none was), at the
+/// layout's scale (the split net is rebuilt from the sheets' parts: which faces each piece holds).
+double median_compactness(const Mesh& mesh, const Net& net, const Sheets& sheets, const LayoutOptions& o) {
+  SplitOptions so;  // the first split layout_sheets makes; its parts are what the compactness is about
+  so.width = o.paper.width - 2 * o.margin;
+  so.height = o.paper.height - 2 * o.margin - 6;
+  so.scale = sheets.scale / net.scale;
+  so.pad = o.tab_width + 0.5;
+  so.strategy = o.split;
+  so.faces = &mesh.faces;
+  so.positions = net.positions.empty() ? &mesh.positions : &net.positions;
+  const SplitResult r = split_net(net, so);
+  std::vector<int> parts(net.pieces.size(), 0);
+  for (int s : r.source) ++parts[s];
+  std::vector<double> c;
+  for (size_t i = 0; i < r.net.pieces.size(); ++i)
+    if (parts[r.source[i]] > 1) c.push_back(part_compactness(r.net, r.net.pieces[i], so.scale));
+  if (c.empty()) return 0;
+  std::sort(c.begin(), c.end());
+  return c[c.size() / 2];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string model, decimated_out;
+  std::string model, decimated_out, pdf_dir;
   int faces = 0, runs = 3;
   double tabu_s = 10;
   std::vector<double> heights = {100, 200, 400};
@@ -61,6 +86,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--tabu") && i + 1 < argc) tabu_s = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--decimated") && i + 1 < argc) decimated_out = argv[++i];
+    else if (!std::strcmp(argv[i], "--pdf") && i + 1 < argc) pdf_dir = argv[++i];
     else if (!std::strcmp(argv[i], "--heights") && i + 1 < argc) {
       heights.clear();
       std::stringstream list(argv[++i]);
@@ -88,16 +114,26 @@ int main(int argc, char** argv) {
     const UnfoldOutcome unfolded = unfold_mesh(mesh, topo, po);
     std::printf("%s: %d faces, %zu pieces, unfolded in %.1f s\n", model.c_str(), mesh.num_faces(),
                 unfolded.net.pieces.size(), now() - t0);
-    const std::pair<Packing, const char*> packers[] = {
-        {Packing::Skyline, "skyline"}, {Packing::Shelf, "shelf"}, {Packing::Nest, "nest"}, {Packing::Fewest, "default"}};
+    struct Packer {
+      Packing packing;
+      SplitStrategy split;
+      const char* name;
+    };
+    // The last: the default packer with the previous split rule, the baseline of the compact split.
+    const Packer packers[] = {{Packing::Skyline, SplitStrategy::Compact, "skyline"},
+                              {Packing::Shelf, SplitStrategy::Compact, "shelf"},
+                              {Packing::Nest, SplitStrategy::Compact, "nest"},
+                              {Packing::Fewest, SplitStrategy::Compact, "default"},
+                              {Packing::Fewest, SplitStrategy::BottomUp, "bottom-up"}};
     for (const double height : heights) {
       std::printf("  height %4.0f mm:", height);
-      for (const auto& [packing, name] : packers) {
+      for (const auto& [packing, split, name] : packers) {
         LayoutOptions o;
         o.size_mode = SizeMode::Height;
         o.size = height;
         o.oversize = Oversize::Split;
         o.packing = packing;
+        o.split = split;
         std::vector<double> seconds;
         Sheets sheets;
         for (int r = 0; r < runs; ++r) {
@@ -106,8 +142,11 @@ int main(int argc, char** argv) {
           seconds.push_back(now() - a);
         }
         std::sort(seconds.begin(), seconds.end());
-        std::printf("  %s %zu pages %.0f%% %.2f s (%zu parts);", name, sheets.pages.size(),
-                    100 * paper_use(sheets, o.margin), seconds[seconds.size() / 2], sheets.pieces.size());
+        if (!pdf_dir.empty() && packing == Packing::Fewest)
+          render_sheets(sheets, Profile{}, pdf_dir + "/" + std::to_string(static_cast<int>(height)) + "mm-" + name + ".pdf");
+        std::printf("  %s %zu pages %.0f%% %.2f s (%zu parts, compactness %.2f);", name, sheets.pages.size(),
+                    100 * paper_use(sheets, o.margin), seconds[seconds.size() / 2], sheets.pieces.size(),
+                    median_compactness(mesh, unfolded.net, sheets, o));
       }
       std::printf("\n");
     }

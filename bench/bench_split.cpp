@@ -2,11 +2,12 @@
 //   bench_split MODEL [--tabu S] [--height MM]... [--paper NAME]
 // Unfolds MODEL with Tabu (S seconds at most, default 30), then prints
 //   - at fit-to-page: pages, tabs kept at full height / shrunk / dropped;
-//   - per --height (default 200): the parts each split strategy makes (bottom-up smallest-first, bottom-up
+//   - per --height (default 200): the parts each split strategy makes (compact, bottom-up smallest-first, bottom-up
 //     largest-first, BFS chunks) and the lower bound ceil(area / page area), then the layout with
 //     --oversize split, tile and shrink: pages, pieces, tabs kept / shrunk / dropped, seconds; each layout
 //     also with the first version's tab placement ("v1", TabPlacement::FirstFit) on the same net;
 //   - pages and fill of skyline against shelf packing, at fit, with split, and with every face its own piece.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -106,14 +107,23 @@ int main(int argc, char** argv) {
         area += 0.5 * std::abs(cross2(c[0], c[1], c[2]));
       area *= so.scale * so.scale;
       std::printf("  parts: lower bound %d (face area / printable area)", static_cast<int>(std::ceil(area / (so.width * so.height))));
-      const std::pair<SplitStrategy, const char*> strategies[] = {{SplitStrategy::BottomUp, "bottom-up"},
+      const std::pair<SplitStrategy, const char*> strategies[] = {{SplitStrategy::Compact, "compact"},
+                                                                  {SplitStrategy::BottomUp, "bottom-up"},
                                                                   {SplitStrategy::BottomUpLargestFirst, "bottom-up largest-first"},
                                                                   {SplitStrategy::BfsChunks, "bfs-chunks"}};
       for (const auto& [strategy, name] : strategies) {
         so.strategy = strategy;
         const double t0 = now();
         const SplitResult r = split_net(net, so);
-        std::printf(", %s %zu (%.2f s)", name, r.net.pieces.size(), now() - t0);
+        const double seconds = now() - t0;
+        std::vector<double> c;  // outline / sqrt(area) of the parts of split pieces
+        std::vector<int> parts(net.pieces.size(), 0);
+        for (int src : r.source) ++parts[src];
+        for (size_t i = 0; i < r.net.pieces.size(); ++i)
+          if (parts[r.source[i]] > 1) c.push_back(part_compactness(r.net, r.net.pieces[i], so.scale));
+        std::sort(c.begin(), c.end());
+        std::printf(", %s %zu (compactness median %.2f, %.2f s)", name, r.net.pieces.size(),
+                    c.empty() ? 0.0 : c[c.size() / 2], seconds);
       }
       std::printf("\n");
       LayoutOptions e = o;

@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
 """Pages and paper use of flowfold's packers against Blender's Export Paper Model, same faces, same size.
 
-    python3 bench/packing_vs_blender.py BUILD_DIR MODELS_DIR [OUT_DIR]
+    python3 bench/packing_vs_blender.py BUILD_DIR MODELS_DIR [OUT_DIR] [--no-blender]
 
 For each model (decimated as listed, the file written by bench_packing so both tools get the very same
 faces), bench_packing lays out one net at 100, 200 and 400 mm with every packer; Blender (if installed)
-unfolds and exports the same OBJ at each height (bench/blender_paper_model.py). Prints a Markdown table.
+unfolds and exports the same OBJ at each height (bench/blender_paper_model.py). Prints a Markdown table;
+"bottom-up" is the default packer on the parts of the previous split rule (SplitStrategy::BottomUp), the
+baseline of the compact split, measured in the same run. Each cell: pages, paper use, seconds (median of
+3), and for the default and bottom-up the parts and their median outline / sqrt(area).
 """
 import os
 import re
@@ -13,8 +16,10 @@ import shutil
 import subprocess
 import sys
 
-build, models = sys.argv[1], sys.argv[2]
-out = sys.argv[3] if len(sys.argv) > 3 else "packing-bench"
+args = [a for a in sys.argv[1:] if a != "--no-blender"]
+use_blender = "--no-blender" not in sys.argv and shutil.which("blender")
+build, models = args[0], args[1]
+out = args[2] if len(args) > 2 else "packing-bench"
 os.makedirs(out, exist_ok=True)
 here = os.path.dirname(os.path.abspath(__file__))
 assimp = os.path.join(models, "assimp-testmodels/root/usr/share/assimp/models")
@@ -26,8 +31,8 @@ CASES = [  # (name, path, faces)
 ]
 HEIGHTS = [100, 200, 400]
 
-print("| model, height | skyline | shelf | nest | default | Blender |")
-print("| --- | --- | --- | --- | --- | --- |")
+print("| model, height | skyline | shelf | nest | default | bottom-up | Blender |")
+print("| --- | --- | --- | --- | --- | --- | --- |")
 for name, path, faces in CASES:
     if not os.path.exists(path):
         print("| %s | missing: %s |" % (name, path))
@@ -41,11 +46,15 @@ for name, path, faces in CASES:
     rows = [l for l in text.splitlines() if "height" in l]
     for height, row in zip(HEIGHTS, rows):
         cells = []
-        for packer in ("skyline", "shelf", "nest", "default"):
-            m = re.search(packer + r" (\d+) pages (\d+)% ([0-9.]+) s \((\d+) parts\)", row)
-            cells.append("%s p, %s %%, %s s" % (m.group(1), m.group(2), m.group(3)))
-        blender = "not installed"
-        if shutil.which("blender"):
+        for packer in ("skyline", "shelf", "nest", "default", "bottom-up"):
+            m = re.search(" " + packer + r" (\d+) pages (\d+)% ([0-9.]+) s \((\d+) parts, compactness ([0-9.]+)\)",
+                          row)
+            cell = "%s p, %s %%, %s s" % (m.group(1), m.group(2), m.group(3))
+            if packer in ("default", "bottom-up"):
+                cell += ", %s parts, %s" % (m.group(4), m.group(5))
+            cells.append(cell)
+        blender = "not run"
+        if use_blender:
             pdf = os.path.join(out, "%s-%d-blender.pdf" % (name, height))
             b = subprocess.run(["blender", "--background", "--factory-startup", "--python",
                                 os.path.join(here, "blender_paper_model.py"), "--", obj, str(height), pdf],
@@ -54,6 +63,4 @@ for name, path, faces in CASES:
             f = re.search(r"failed: (.*)", b)
             blender = ("%s p (%s islands), %s s" % (m.group(2), m.group(1), m.group(3)) if m else
                        "fails: " + (f.group(1)[:60] if f else "?"))
-        parts = re.search(r"default \d+ pages \d+% [0-9.]+ s \((\d+) parts\)", row).group(1)
-        print("| %s %d faces, %d mm (%s parts) | %s | %s |" % (name, faces or 0, height, parts, " | ".join(cells),
-                                                           blender), flush=True)
+        print("| %s %d faces, %d mm | %s | %s |" % (name, faces or 0, height, " | ".join(cells), blender), flush=True)

@@ -304,6 +304,9 @@ Sheets Layouter::run() {
     so.pad = (opt_.tabs == TabMode::None ? 0 : opt_.tab_width) + 0.5;
     so.width = area_other_.width();
     so.height = area_other_.height();
+    so.strategy = opt_.split;
+    so.faces = &mesh_.faces;
+    so.positions = input_.positions.empty() ? &mesh_.positions : &input_.positions;
     split_ = split_net(input_, so);
     net_ = &split_.net;
     for (int round = 0;; ++round) {

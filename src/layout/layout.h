@@ -8,6 +8,7 @@
 #include "core/resource_limits.h"
 #include "layout/paper.h"
 #include "layout/sheets.h"
+#include "layout/split.h"
 #include "unfold/net.h"
 
 namespace flowfold {
@@ -53,6 +54,7 @@ struct LayoutOptions {
   double size = 0;            ///< meaning per size_mode
   Oversize oversize = Oversize::Tile;
   double tile_overlap = 10;   ///< mm shared by neighbouring tiles of an oversized piece
+  SplitStrategy split = SplitStrategy::Compact;  ///< how `Oversize::Split` cuts a piece into parts
   TabMode tabs = TabMode::One;
   double tab_width = 5;       ///< tab height from its edge, mm
   double tab_angle = 45;      ///< degrees between a tab's side and its edge (clipped to the glued face's corner)

@@ -1,10 +1,14 @@
 #include "layout/split.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <deque>
 #include <numeric>
 
 #include "layout/geometry2d.h"
+#include "layout/split_compact.h"
+#include "layout/split_grow.h"
 #include "unfold/metrics.h"
 
 namespace flowfold {
@@ -14,15 +18,6 @@ bool fits_area(const std::vector<Vec2>& points_mm, double width, double height, 
   const double long_side = std::max(width, height), short_side = std::min(width, height);
   return box.width + 2 * pad <= long_side + 1e-9 && box.height + 2 * pad <= short_side + 1e-9;
 }
-
-namespace {
-
-/// One piece's tree, indexed by position in NetPiece::faces (parents before children).
-struct PieceTree {
-  std::vector<int> faces;
-  std::vector<int> parent;                 // local index, -1 at the root
-  std::vector<std::vector<int>> children;  // local indices, in face order
-};
 
 PieceTree piece_tree(const Net& net, const NetPiece& piece) {
   PieceTree t;
@@ -41,6 +36,34 @@ PieceTree piece_tree(const Net& net, const NetPiece& piece) {
   }
   return t;
 }
+
+double hinge_length(const Net& net, int f, int g) {
+  // The two corners of f nearest to a corner of g are the shared edge's ends (they coincide in the net).
+  std::array<std::pair<double, int>, 3> d;
+  for (int a = 0; a < 3; ++a) {
+    double best = 1e300;
+    for (int b = 0; b < 3; ++b) best = std::min(best, (net.corners[f][a] - net.corners[g][b]).squaredNorm());
+    d[a] = {best, a};
+  }
+  std::sort(d.begin(), d.end());
+  return (net.corners[f][d[0].second] - net.corners[f][d[1].second]).norm();
+}
+
+double part_compactness(const Net& net, const NetPiece& piece, double scale) {
+  std::vector<int> local(net.num_faces(), 0);
+  for (int f : piece.faces) local[f] = 1;
+  double outline = 0, area = 0;
+  for (int f : piece.faces) {
+    const auto& c = net.corners[f];
+    area += 0.5 * std::abs(cross2(c[0], c[1], c[2]));
+    for (int a = 0; a < 3; ++a) outline += (c[(a + 1) % 3] - c[a]).norm();
+    const int p = net.parent[f];
+    if (f != piece.root && p >= 0 && local[p]) outline -= 2 * hinge_length(net, f, p);
+  }
+  return area > 0 ? outline * scale / std::sqrt(area * scale * scale) : 0;
+}
+
+namespace {
 
 class Splitter {
  public:
@@ -135,6 +158,14 @@ class Splitter {
 
 }  // namespace
 
+namespace {
+
+/// Half the short side of the largest square a part may take (mm): how far in from a piece's end a grown
+/// part is centred.
+double part_radius(const SplitOptions& o) { return std::max(0.0, std::min(o.width, o.height) / 2 - o.pad); }
+
+}  // namespace
+
 SplitResult split_net(const Net& net, const SplitOptions& options) {
   SplitResult r;
   r.net = net;
@@ -156,6 +187,28 @@ SplitResult split_net(const Net& net, const SplitOptions& options) {
       case SplitStrategy::BottomUp: cut = splitter.bottom_up(t, false, r.too_large); break;
       case SplitStrategy::BottomUpLargestFirst: cut = splitter.bottom_up(t, true, r.too_large); break;
       case SplitStrategy::BfsChunks: cut = splitter.bfs_chunks(t, r.too_large); break;
+      case SplitStrategy::Compact: {
+        int counted_below = 0;  // compact_split counts the faces too large itself
+        const auto fits = [&](const std::vector<Vec2>& h) { return splitter.fits(h); };
+        const CompactCut cc = compact_split(net, t, options.scale, fits, splitter.bottom_up(t, false, counted_below),
+                                            splitter.bottom_up(t, true, counted_below), r.too_large);
+        cut = cc.cut;
+        if (options.faces && options.positions) {
+          const GrownParts g = grow_parts(net, piece, *options.faces, *options.positions, options.scale,
+                                          part_radius(options), fits);
+          const int parts = static_cast<int>(g.parts.size());
+          if (parts < cc.parts || (parts == cc.parts && g.compactness_sum < cc.compactness_sum - 1e-9)) {
+            for (int f : piece.faces) r.net.parent[f] = g.parent[f], r.net.corners[f] = g.corners[f];
+            for (const NetPiece& part : g.parts) {
+              r.net.pieces.push_back(part);
+              r.source.push_back(static_cast<int>(p));
+            }
+            r.cuts += parts - 1;
+            continue;
+          }
+        }
+        break;
+      }
     }
     // Parts in the order of their roots; a face belongs to its parent's part unless it was cut off.
     const int n = static_cast<int>(t.faces.size());

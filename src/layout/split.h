@@ -4,6 +4,7 @@
 // undistorted; the cut edges become ordinary cut edge pairs (tabs, ids) when the result is laid out.
 #include <vector>
 
+#include "mesh/mesh.h"
 #include "unfold/net.h"
 
 namespace flowfold {
@@ -20,13 +21,23 @@ enum class SplitStrategy {
   /// The baseline: grow a part from the root breadth-first while it fits; every face that does not fit
   /// starts a new part, grown the same way.
   BfsChunks,
+  /// Few compact parts (the default): the best of the two bottom-up cuts, each improved by merging
+  /// neighbouring parts, dissolving small ones into their neighbours and moving faces across a boundary where
+  /// that shortens the cut, and (given the mesh) of the piece unfolded again as parts grown on the surface.
+  /// Never more parts than BottomUp; of as many, the lowest Σ outline / sqrt(area).
+  Compact,
 };
 
 struct SplitOptions {
   double width = 190, height = 271;  ///< the area a part must fit, either way round, mm
   double scale = 1;                  ///< mm per net unit (Net::corners × scale = mm)
   double pad = 0;                    ///< mm kept free on every side of a part's box (room for its tabs)
-  SplitStrategy strategy = SplitStrategy::BottomUp;
+  SplitStrategy strategy = SplitStrategy::Compact;
+  /// The mesh the net unfolds (faces, and the positions the net was made from): with them, Compact also
+  /// unfolds an oversized piece again part by part (parts grown on the surface, layout/split_grow.h) and
+  /// keeps that when it makes fewer parts, or as many more compact ones. Both or neither.
+  const std::vector<Triangle>* faces = nullptr;
+  const std::vector<Vec3>* positions = nullptr;
 };
 
 struct SplitResult {
@@ -40,8 +51,14 @@ struct SplitResult {
 /// minimal-area oriented box (long side along the area's long side).
 bool fits_area(const std::vector<Vec2>& points_mm, double width, double height, double pad);
 
+/// A piece's outline length over the square root of its area (both at `scale` mm per net unit): what a
+/// cutter follows per size of the part, lowest for a disc (2√π ≈ 3.54); long or branchy parts score high.
+double part_compactness(const Net& net, const NetPiece& piece, double scale);
+
 /// Splits every piece of `net` that does not fit. Pieces that fit are kept whole and in order; the parts of a
-/// split piece follow each other, in the order of their roots in the piece. Deterministic.
+/// split piece follow each other, in the order of their roots in the piece. Parts cut from the tree keep
+/// their corners; parts grown again (Compact with the mesh) get new hinges and corners, each face still its
+/// own triangle, each part overlap-free. Deterministic.
 SplitResult split_net(const Net& net, const SplitOptions& options);
 
 }  // namespace flowfold

@@ -328,7 +328,8 @@ TEST_CASE("split_net: parts are subtrees that fit, every face once, corners unto
   const Mesh m = make_ellipsoid(2, 1.0, 1.6, 0.8);
   const Net net = tabu_net(m);
   REQUIRE(net.overlaps == 0);
-  for (SplitStrategy strategy : {SplitStrategy::BottomUp, SplitStrategy::BottomUpLargestFirst, SplitStrategy::BfsChunks}) {
+  for (SplitStrategy strategy : {SplitStrategy::BottomUp, SplitStrategy::BottomUpLargestFirst, SplitStrategy::BfsChunks,
+                                 SplitStrategy::Compact}) {
     SplitOptions so;
     so.width = 120, so.height = 80, so.scale = 60 / net.scale, so.pad = 3, so.strategy = strategy;
     const SplitResult r = split_net(net, so);
