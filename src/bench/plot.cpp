@@ -73,6 +73,13 @@ Rgb colour_of(const PlotSeries& s, std::size_t position) {
   return kColours[i % 8];
 }
 
+// Past the eight colours (the study's eight methods and tabu-plain), lines are dashed: no two series alike.
+void set_dash_of(cairo_t* cr, const PlotSeries& s, std::size_t position) {
+  const std::size_t i = s.colour >= 0 ? static_cast<std::size_t>(s.colour) : position;
+  static const double dash[] = {5.0, 3.0};
+  cairo_set_dash(cr, dash, i >= 8 ? 2 : 0, 0.0);
+}
+
 void draw(cairo_t* cr, const std::vector<PlotSeries>& series, const PlotOptions& o) {
   const double left = 64, right = 130, top = 40, bottom = 50;
   const double pw = o.width - left - right, ph = o.height - top - bottom;
@@ -162,6 +169,7 @@ void draw(cairo_t* cr, const std::vector<PlotSeries>& series, const PlotOptions&
     const Rgb c = colour_of(series[k], k);
     cairo_set_source_rgb(cr, c.r, c.g, c.b);
     cairo_set_line_width(cr, 1.6);
+    set_dash_of(cr, s, k);
     bool pen = false;
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.y[i])) {
@@ -189,9 +197,11 @@ void draw(cairo_t* cr, const std::vector<PlotSeries>& series, const PlotOptions&
     const double y = top + 8 + 16.0 * static_cast<double>(k);
     cairo_set_source_rgb(cr, c.r, c.g, c.b);
     cairo_set_line_width(cr, 2);
+    set_dash_of(cr, series[k], k);
     cairo_move_to(cr, left + pw + 12, y);
     cairo_line_to(cr, left + pw + 32, y);
     cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
     cairo_set_source_rgb(cr, 0, 0, 0);
     text_at(cr, series[k].name, left + pw + 38, y, 0.0, 0.5);
   }
