@@ -123,6 +123,7 @@ void mark_features(OMesh& om, const Mesh& mesh, double feature_angle_deg) {
   om.request_vertex_status();
   om.request_edge_status();
   const double cos_limit = std::cos(feature_angle_deg * M_PI / 180.0);
+  const bool sharp_bends = feature_angle_deg < 180;
   auto corner_of = [&](int f, int v) {
     for (int k = 0; k < 3; ++k)
       if (mesh.faces[f][k] == v) return k;
@@ -133,8 +134,10 @@ void mark_features(OMesh& om, const Mesh& mesh, double feature_angle_deg) {
     if (om.is_boundary(e)) continue;
     const auto h0 = om.halfedge_handle(e, 0), h1 = om.halfedge_handle(e, 1);
     const int f0 = om.face_handle(h0).idx(), f1 = om.face_handle(h1).idx();
-    bool feature = OpenMesh::dot(om.calc_face_normal(om.face_handle(h0)).normalized(),
-                                 om.calc_face_normal(om.face_handle(h1)).normalized()) < cos_limit;
+    // At 180° no bend is sharp: rounding would otherwise make a scan's folded-back fins (normals opposite,
+    // dot a hair below -1) features, and their locked ends stopped the Stanford dragon at 981 faces.
+    bool feature = sharp_bends && OpenMesh::dot(om.calc_face_normal(om.face_handle(h0)).normalized(),
+                                                om.calc_face_normal(om.face_handle(h1)).normalized()) < cos_limit;
     if (mesh.face_material[f0] != mesh.face_material[f1]) feature = true;
     if (mesh.has_uv()) {
       for (const auto h : {h0, h1}) {
@@ -158,7 +161,7 @@ void mark_features(OMesh& om, const Mesh& mesh, double feature_angle_deg) {
       const auto in = om.prev_halfedge_handle(h);
       const auto a = om.point(om.from_vertex_handle(in)), b = om.point(v), c = om.point(om.to_vertex_handle(h));
       const double turn = OpenMesh::dot((b - a).normalized(), (c - b).normalized());
-      if (turn < cos_limit) om.status(v).set_locked(true);
+      if (sharp_bends && turn < cos_limit) om.status(v).set_locked(true);
     }
   }
 }
