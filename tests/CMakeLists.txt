@@ -20,3 +20,7 @@ foreach(module core mesh unfold flow approx layout render bench cli)
     add_test(NAME ${module} COMMAND test_${module} --no-version WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endif()
 endforeach()
+# The face budget's rounds are tested as functions: its sources are part of the executable, not a library.
+target_sources(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/face_budget.cpp ${PROJECT_SOURCE_DIR}/src/cli/lengths.cpp)
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(test_cli PRIVATE CLI11::CLI11)

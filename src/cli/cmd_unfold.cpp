@@ -232,9 +232,11 @@ struct Run {
 };
 
 Run run_once(const Mesh& loaded, const UnfoldArgs& args, const UnfoldPolicyOptions& options, const SheetPlan& plan,
-             bool budget_applies, double known_scale) {
+             bool budget_applies, DecimationSource& shared, double known_scale, int exact_faces = 0) {
   Run run;
-  run.mesh = budget_applies ? apply_face_budget(loaded, args.faces, plan.layout, run.budget, known_scale) : loaded;
+  run.mesh = budget_applies
+                 ? apply_face_budget(loaded, args.faces, plan.layout, run.budget, shared, known_scale, exact_faces)
+                 : loaded;
   const Topology topo = build_topology(run.mesh.num_vertices(), run.mesh.faces);
   run.result = unfold_mesh(run.mesh, topo, options);
   if (args.out.empty() || run.result.net.parent.empty()) return run;
@@ -256,13 +258,41 @@ double tab_coverage(const Sheets& s) {
   return s.cut_pairs > 0 ? 1.0 - static_cast<double>(s.tabs_dropped) / s.cut_pairs : 1.0;
 }
 
-// A round whose tab coverage is this much below the best round's lost more to its detail than it gained.
+// A round that reached --min-edge by more than this factor kept less detail than it could: when another round
+// fell short, the job tries the count between them.
+constexpr double kNear = 1.12;
+
+// The face count between the closest round short of --min-edge and the closest past it, when the one past it
+// overshoots by more than kNear and the count is new; -1 when rounds bracket --min-edge but no new count is
+// worth a round (the fitted scale jumps with each net: guessing again from it goes back and forth); 0 when
+// they do not bracket it.
+int count_between(const std::vector<Run>& rounds, double min_edge) {
+  const Run* below = nullptr;
+  const Run* above = nullptr;
+  for (const Run& r : rounds) {
+    const double e = printed_edge(r);
+    if (e < min_edge && (!below || e > printed_edge(*below))) below = &r;
+    if (e >= min_edge && (!above || e < printed_edge(*above))) above = &r;
+  }
+  if (!below || !above) return 0;
+  if (printed_edge(*above) <= kNear * min_edge) return -1;
+  const int n = interpolated_face_count(below->mesh.num_faces(), printed_edge(*below), above->mesh.num_faces(),
+                                        printed_edge(*above), min_edge);
+  for (const Run& r : rounds)
+    if (n <= 0 || std::abs(r.mesh.num_faces() - n) <= 0.02 * n) return -1;
+  return n;
+}
+
+// A round whose tab coverage is this much below the best round's lost more to its detail than it gained;
+// and when some round gives at least kCoverageWanted of its glued edges a tab (issue 18: 95 %), rounds below
+// that are not taken for their detail.
 constexpr double kCoverageGiven = 0.10;
+constexpr double kCoverageWanted = 0.95;
 
 // The round to write. A new face count gives a new net and so a new fitted scale, which can swing back and
 // forth, and more faces can mean fewer tabs that fit (thin faces, short edges kept as features): of the rounds
 // that reached --min-edge (or could not decimate further), the most detailed whose tab coverage is within
-// kCoverageGiven of the best of them; with none, the last round.
+// kCoverageGiven of the best of them (and at kCoverageWanted when one is); with none, the last round.
 Run choose_round(std::vector<Run> rounds, double min_edge) {
   double best = -1;
   auto reached = [&](const Run& r) { return r.budget.floored || printed_edge(r) >= min_edge; };
@@ -270,10 +300,11 @@ Run choose_round(std::vector<Run> rounds, double min_edge) {
     if (reached(r)) best = std::max(best, tab_coverage(r.sheets));
   int chosen = static_cast<int>(rounds.size()) - 1;
   if (best >= 0) {
+    const double floor = best >= kCoverageWanted ? std::max(best - kCoverageGiven, kCoverageWanted) : best - kCoverageGiven;
     chosen = -1;
     for (int i = 0; i < static_cast<int>(rounds.size()); ++i) {
       const Run& r = rounds[i];
-      if (!reached(r) || tab_coverage(r.sheets) < best - kCoverageGiven) continue;
+      if (!reached(r) || tab_coverage(r.sheets) < floor) continue;
       if (chosen < 0 || r.mesh.num_faces() > rounds[chosen].mesh.num_faces()) chosen = i;
     }
   }
@@ -319,19 +350,29 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     ProgressLine progress(!global.quiet && isatty(STDERR_FILENO));
     options.progress = progress.callback();
     std::vector<Run> rounds;
-    rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, 0.0));
+    DecimationSource shared;
+    rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, shared, 0.0));
     // Fitted to the page, the scale is an estimate until the layout (a model of many parts is fitted piece by
     // piece, not as one net): when the median printed edge came out short of --min-edge, or far past it after
     // decimating, decimate again for the scale the layout found (twice at most).
-    for (int pass = 0; pass < 2 && budget_applies && args->faces.faces == "auto" &&
+    // Once two rounds bracket --min-edge, the count between them (three passes at most: the decimation they
+    // share is done once).
+    for (int pass = 0; pass < 3 && budget_applies && args->faces.faces == "auto" &&
                        plan.layout.size_mode == SizeMode::Fit && rounds.back().sheets.scale > 0;
          ++pass) {
       const Run& last = rounds.back();
       const double printed = printed_edge(last);
-      const bool short_of = printed < args->faces.min_edge && !last.budget.floored;  // fewer faces are to be had
-      if (!short_of && !(last.budget.decimated && printed > kOvershoot * args->faces.min_edge)) break;
       const double found_scale = last.sheets.scale;
-      rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, found_scale));
+      const bool short_of = printed < args->faces.min_edge && !last.budget.floored;  // fewer faces are to be had
+      const int between = count_between(rounds, args->faces.min_edge);
+      if (between > 0)
+        rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, shared, found_scale, between));
+      else if (between < 0)
+        break;
+      else if (short_of || (last.budget.decimated && printed > kOvershoot * args->faces.min_edge))
+        rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, shared, found_scale));
+      else
+        break;
     }
     Run run = choose_round(std::move(rounds), args->faces.min_edge);
     progress.clear();

@@ -71,6 +71,29 @@ Mesh decimated(const Mesh& mesh, int target, double& angle) {
   return out;
 }
 
+// A model denser than this is first decimated once to an intermediate count (kCoarseFactor times the first
+// round's target, at least kCoarseFaces), which later rounds start from: on the 201 031-face Stanford dragon
+// each decimation of the whole mesh takes 7-10 s.
+constexpr int kCoarseAbove = 40000;
+constexpr int kCoarseFaces = 20000;
+constexpr int kCoarseFactor = 8;
+
+// The shared source, made on the first round: cleaned (auto), then decimated to the intermediate count.
+const Mesh& prepared_source(const Mesh& mesh, const FaceBudgetOptions& o, int first_target, DecimationSource& shared) {
+  if (shared.ready) return shared.mesh;
+  const auto t0 = std::chrono::steady_clock::now();
+  shared.ready = true;
+  shared.feature_angle = DecimateOptions{}.feature_angle;
+  // A scan's debris and pinholes would each stay on paper (a piece, an outline to cut round) and stop the
+  // decimater (every part keeps some faces, every hole its corners): a builder drops and closes them.
+  shared.mesh = o.faces == "auto" ? clean_scan(mesh, ScanCleanupOptions{}, shared.cleanup) : mesh;
+  const int coarse = std::max(kCoarseFaces, kCoarseFactor * first_target);
+  if (shared.mesh.num_faces() > kCoarseAbove && coarse < shared.mesh.num_faces() / 2)
+    shared.mesh = decimated(shared.mesh, coarse, shared.feature_angle);
+  shared.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return shared.mesh;
+}
+
 // Printed extent along the size option's axis, the one a suggestion names (mm at `scale`).
 std::string size_option(const LayoutOptions& layout, const Mesh& mesh, double scale, double factor) {
   const BoundingBox bb = bounding_box(mesh.positions);
@@ -111,6 +134,14 @@ std::string grouped(long n) {
   return (n < 0 ? "-" : "") + out;
 }
 
+int interpolated_face_count(int faces_short, double edge_short, int faces_long, double edge_long, double min_edge) {
+  if (!(edge_short > 0 && edge_short < min_edge && edge_long >= min_edge) || faces_short <= faces_long) return 0;
+  const double slope = std::log(edge_long / edge_short) / std::log(double(faces_long) / faces_short);  // < 0
+  if (!(slope < 0)) return 0;
+  const double n = faces_short * std::pow(kAim * min_edge / edge_short, 1.0 / slope);
+  return std::clamp(static_cast<int>(std::lround(n)), faces_long, faces_short);
+}
+
 double expected_scale(const Mesh& mesh, const LayoutOptions& layout) {
   const BoundingBox bb = bounding_box(mesh.positions);
   const Vec3 ext = bb.empty() ? Vec3(0, 0, 0) : Vec3(bb.max - bb.min);
@@ -129,7 +160,7 @@ double expected_scale(const Mesh& mesh, const LayoutOptions& layout) {
 }
 
 Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const LayoutOptions& layout,
-                       FaceBudgetReport& report, double known_scale) {
+                       FaceBudgetReport& report, DecimationSource& shared, double known_scale, int exact_target) {
   report = FaceBudgetReport{};
   report.from = report.to = mesh.num_faces();
   if (o.faces == "all") return mesh;
@@ -139,6 +170,8 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   int target = 0;
   if (o.faces != "auto") {
     target = parse_count(o.faces);
+  } else if (exact_target > 0) {
+    target = std::max(4, exact_target);
   } else {
     const double printed = median_edge_length(mesh) * scale;
     if (!(printed > 0) || printed >= o.min_edge) return mesh;
@@ -147,14 +180,14 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
     target = std::max(4, static_cast<int>(mesh.num_faces() * std::pow(printed / (kAim * o.min_edge), 2)));
   }
   if (target >= mesh.num_faces()) return mesh;
-  // A scan's debris and pinholes would each stay on paper (a piece, an outline to cut round) and stop the
-  // decimater (every part keeps some faces, every hole its corners): a builder drops and closes them.
-  const Mesh source = o.faces == "auto" ? clean_scan(mesh, ScanCleanupOptions{}, report.cleanup) : mesh;
-  double angle = DecimateOptions{}.feature_angle;
+  const bool prepared_here = !shared.ready;
+  const Mesh& source = prepared_source(mesh, o, target, shared);
+  report.cleanup = shared.cleanup;
+  double angle = shared.feature_angle;  // each round from the angle the shared decimation served with
   Mesh out = decimated(source, target, angle);
   // The median edge grows more slowly than the square root rule says (collapses leave edges uneven):
   // correct from what came out, a few times at most, while the decimater still reaches its targets.
-  for (int round = 0; o.faces == "auto" && round < 3; ++round) {
+  for (int round = 0; o.faces == "auto" && exact_target <= 0 && round < 3; ++round) {
     const double reached = median_edge_length(out) * scale;
     if (!(reached > 0) || reached >= o.min_edge || out.num_faces() > 1.05 * target || target <= 4) break;
     target = std::max(4, static_cast<int>(target * std::pow(reached / (kAim * o.min_edge), 2)));
@@ -163,7 +196,7 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   report.floored = o.faces == "auto" && out.num_faces() > 1.05 * target;
   report.decimated = out.num_faces() < mesh.num_faces();
   report.to = out.num_faces();
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() + (prepared_here ? 0.0 : shared.seconds);
   if (report.decimated && scale > 0) {
     // Twice the size keeps about four times the faces (edges scale with the size).
     const double factor = std::min(2.0, std::sqrt(double(mesh.num_faces()) / report.to));

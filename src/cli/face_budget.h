@@ -42,11 +42,30 @@ struct FaceBudgetReport {
 /// counts cover about kFitCoverage of the page area below the title block; measured, docs/cli.md).
 double expected_scale(const Mesh& mesh, const LayoutOptions& layout);
 
+/// What every round of a job decimates from, made once per job (for one mesh and one FaceBudgetOptions):
+/// with `auto` the scan cleaned, and a dense model decimated once to an intermediate count, so that the rounds
+/// that correct the count for the scale the layout found do not decimate 200 000 faces again each time.
+struct DecimationSource {
+  bool ready = false;
+  Mesh mesh;                    ///< what the rounds decimate from
+  ScanCleanupReport cleanup;
+  double feature_angle = 0;     ///< the sharp-edge angle that served so far (rounds start there)
+  double seconds = 0;           ///< the time it took
+};
+
 /// The mesh to unfold: `mesh` itself, or decimated (OpenMesh, keeping sharp edges, boundaries, UV seams
 /// and textures) to the given count, or for `auto` to the count whose median printed edge at
-/// expected_scale (or `known_scale` when > 0: the scale a first layout found) reaches min_edge. Deterministic.
+/// expected_scale (or `known_scale` when > 0: the scale a first layout found) reaches min_edge. `shared`
+/// carries the work rounds share (pass the same one for every round of a job). `exact_target` > 0 (auto
+/// only): decimate to that count, no corrections (the job's interpolation between two rounds). Deterministic.
 Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const LayoutOptions& layout,
-                       FaceBudgetReport& report, double known_scale = 0);
+                       FaceBudgetReport& report, DecimationSource& shared, double known_scale = 0,
+                       int exact_target = 0);
+
+/// The face count between two rounds whose median printed edges bracket --min-edge (`edge_short` below it,
+/// `edge_long` at or past it), aiming a little past it: the edge taken as a power of the face count through
+/// both rounds (a secant in log-log, as the fitted scale changes with the net). 0 when they do not bracket.
+int interpolated_face_count(int faces_short, double edge_short, int faces_long, double edge_long, double min_edge);
 
 /// "19 994": digits in groups of three, as the title block and summary print counts.
 std::string grouped(long n);
