@@ -194,18 +194,25 @@ SplitResult split_net(const Net& net, const SplitOptions& options) {
                                             splitter.bottom_up(t, true, counted_below), r.too_large);
         cut = cc.cut;
         if (options.faces && options.positions) {
-          const GrownParts g = grow_parts(net, piece, *options.faces, *options.positions, options.scale,
-                                          part_radius(options), fits);
-          const int parts = static_cast<int>(g.parts.size());
-          if (parts < cc.parts || (parts == cc.parts && g.compactness_sum < cc.compactness_sum - 1e-9)) {
-            for (int f : piece.faces) r.net.parent[f] = g.parent[f], r.net.corners[f] = g.corners[f];
-            for (const NetPiece& part : g.parts) {
-              r.net.pieces.push_back(part);
-              r.source.push_back(static_cast<int>(p));
-            }
-            r.cuts += parts - 1;
-            continue;
+          // Both ways, each with small parts dissolved across the mesh's edges; the tree cut wins ties.
+          GrownParts from_cut = parts_from_cut(net, t, cc.cut);
+          GrownParts grown = grow_parts(net, piece, *options.faces, *options.positions, options.scale,
+                                        part_radius(options), fits);
+          GrownParts* best = nullptr;
+          for (GrownParts* c : {&from_cut, &grown}) {
+            dissolve_across(*c, piece, *options.faces, options.scale, fits);
+            c->compactness_sum = compactness_sum(*c, options.scale);
+            if (!best || c->parts.size() < best->parts.size() ||
+                (c->parts.size() == best->parts.size() && c->compactness_sum < best->compactness_sum - 1e-9))
+              best = c;
           }
+          for (int f : piece.faces) r.net.parent[f] = best->parent[f], r.net.corners[f] = best->corners[f];
+          for (const NetPiece& part : best->parts) {
+            r.net.pieces.push_back(part);
+            r.source.push_back(static_cast<int>(p));
+          }
+          r.cuts += static_cast<int>(best->parts.size()) - 1;
+          continue;
         }
         break;
       }

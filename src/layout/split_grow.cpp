@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "layout/geometry2d.h"
+#include "layout/split_tree.h"
 #include "unfold/predicates.h"
 
 namespace flowfold {
@@ -76,6 +77,158 @@ bool boxes_meet(const Box2& x, const Box2& y) {
 }
 
 }  // namespace
+
+double compactness_sum(const GrownParts& g, double scale) {
+  // Outline = the faces' edges less twice each hinge inside the part (the edge both of whose corners are the
+  // parent's: a hinge's corners are copied exactly).
+  double sum = 0;
+  for (const NetPiece& part : g.parts) {
+    double outline = 0, area = 0;
+    for (int f : part.faces) {
+      const auto& c = g.corners[f];
+      area += 0.5 * std::abs(cross2(c[0], c[1], c[2]));
+      for (int k = 0; k < 3; ++k) outline += (c[(k + 1) % 3] - c[k]).norm();
+      if (g.parent[f] < 0) continue;
+      const auto& pc = g.corners[g.parent[f]];
+      auto at_parent = [&](const Vec2& v) { return v == pc[0] || v == pc[1] || v == pc[2]; };
+      for (int k = 0; k < 3; ++k)
+        if (at_parent(c[k]) && at_parent(c[(k + 1) % 3])) {
+          outline -= 2 * (c[(k + 1) % 3] - c[k]).norm();
+          break;
+        }
+    }
+    if (area > 0) sum += outline * scale / std::sqrt(area * scale * scale);
+  }
+  return sum;
+}
+
+GrownParts parts_from_cut(const Net& net, const PieceTree& t, const std::vector<char>& cut) {
+  GrownParts g;
+  g.parent = net.parent;
+  g.corners = net.corners;
+  std::vector<int> part(t.faces.size(), -1);
+  for (size_t i = 0; i < t.faces.size(); ++i) {
+    const int f = t.faces[i];
+    if (t.parent[i] < 0 || cut[i]) {
+      part[i] = static_cast<int>(g.parts.size());
+      g.parts.push_back(NetPiece{f, {}});
+      g.parent[f] = -1;
+    } else {
+      part[i] = part[t.parent[i]];
+    }
+    g.parts[part[i]].faces.push_back(f);
+  }
+  return g;
+}
+
+void dissolve_across(GrownParts& g, const NetPiece& piece, const std::vector<Triangle>& faces, double scale,
+                     const std::function<bool(const std::vector<Vec2>&)>& fits) {
+  const std::vector<int>& pf = piece.faces;
+  const int n = static_cast<int>(pf.size());
+  const std::vector<std::vector<Across>> adj = piece_adjacency(pf, faces);
+  std::vector<int> local(*std::max_element(pf.begin(), pf.end()) + 1, -1);
+  for (int i = 0; i < n; ++i) local[pf[i]] = i;
+  const int k = static_cast<int>(g.parts.size());
+  std::vector<int> part_of(n, -1);
+  std::vector<double> area(k, 0);
+  for (int p = 0; p < k; ++p)
+    for (int f : g.parts[p].faces) {
+      part_of[local[f]] = p;
+      const auto& c = g.corners[f];
+      area[p] += 0.5 * std::abs(cross2(c[0], c[1], c[2]));
+    }
+  std::vector<std::vector<Vec2>> hull(k);
+  std::vector<char> dirty(k, 1), dead(k, 0);
+  auto hull_of = [&](int p) -> const std::vector<Vec2>& {
+    if (dirty[p]) {
+      std::vector<Vec2> pts;
+      for (int f : g.parts[p].faces)
+        for (const Vec2& c : g.corners[f]) pts.push_back(c * scale);
+      hull[p] = convex_hull(std::move(pts));
+      dirty[p] = 0;
+    }
+    return hull[p];
+  };
+  std::vector<int> order(k);
+  for (int p = 0; p < k; ++p) order[p] = p;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area[a] < area[b]; });
+  int alive = k;
+  for (int p : order) {
+    if (alive <= 1) break;
+    // What a failed attempt puts back: the part, and per move the face's hinge, corners and new part.
+    const NetPiece saved = g.parts[p];
+    struct Move {
+      int face, old_parent, to, new_root, new_root_parent;
+      std::array<Vec2, 3> old_corners;
+    };
+    std::vector<Move> moves;
+    for (bool progress = true; progress && !g.parts[p].faces.empty();) {
+      progress = false;
+      const std::vector<int> members = g.parts[p].faces;
+      for (auto it = members.rbegin(); it != members.rend(); ++it) {
+        const int f = *it;
+        int children = 0, child = -1;
+        for (int h : g.parts[p].faces)
+          if (g.parent[h] == f) ++children, child = h;
+        if (children + (g.parent[f] >= 0) > 1) continue;  // not a leaf of the part's tree
+        for (const Across& x : adj[local[f]]) {
+          const int q = part_of[x.other];
+          if (q == p || dead[q]) continue;
+          const auto& co = g.corners[pf[x.other]];
+          std::array<Vec2, 3> t;
+          if (!hinge_on(g.corners[f], x.corner, co[(x.other_corner + 1) % 3], co[x.other_corner], t)) continue;
+          std::vector<Vec2> h = hull_of(q);
+          for (const Vec2& c : t) h.push_back(c * scale);
+          h = convex_hull(std::move(h));
+          if (!fits(h)) continue;
+          const Box2 b = box_of(t);
+          bool clear = true;
+          for (int m : g.parts[q].faces)
+            if (boxes_meet(b, box_of(g.corners[m])) && triangles_overlap(t, g.corners[m])) {
+              clear = false;
+              break;
+            }
+          if (!clear) continue;
+          Move mv{f, g.parent[f], q, -1, -1, g.corners[f]};
+          auto& pfaces = g.parts[p].faces;
+          pfaces.erase(std::find(pfaces.begin(), pfaces.end(), f));
+          if (g.parent[f] < 0 && child >= 0) {  // the root leaves: its one child roots the part
+            mv.new_root = child;
+            mv.new_root_parent = g.parent[child];
+            g.parent[child] = -1;
+            g.parts[p].root = child;
+          }
+          g.parent[f] = pf[x.other];
+          g.corners[f] = t;
+          g.parts[q].faces.push_back(f);
+          part_of[local[f]] = q;
+          hull[q] = std::move(h);
+          moves.push_back(mv);
+          progress = true;
+          break;
+        }
+      }
+    }
+    if (g.parts[p].faces.empty()) {
+      dead[p] = 1;
+      --alive;
+      continue;
+    }
+    for (auto it = moves.rbegin(); it != moves.rend(); ++it) {
+      g.parts[it->to].faces.pop_back();
+      dirty[it->to] = 1;
+      g.parent[it->face] = it->old_parent;
+      g.corners[it->face] = it->old_corners;
+      part_of[local[it->face]] = p;
+      if (it->new_root >= 0) g.parent[it->new_root] = it->new_root_parent;
+    }
+    g.parts[p] = saved;
+  }
+  std::vector<NetPiece> kept;
+  for (int p = 0; p < k; ++p)
+    if (!dead[p]) kept.push_back(std::move(g.parts[p]));
+  g.parts = std::move(kept);
+}
 
 GrownParts grow_parts(const Net& net, const NetPiece& piece, const std::vector<Triangle>& faces,
                       const std::vector<Vec3>& positions, double scale, double radius_mm,
@@ -156,27 +309,7 @@ GrownParts grow_parts(const Net& net, const NetPiece& piece, const std::vector<T
       }
     }
   }
-  // Compactness of the parts: outline = the faces' edges less twice each hinge inside the part.
-  for (const NetPiece& part : g.parts) {
-    double outline = 0, area = 0;
-    for (int f : part.faces) {
-      const auto& c = g.corners[f];
-      area += 0.5 * std::abs(cross2(c[0], c[1], c[2]));
-      for (int k = 0; k < 3; ++k) outline += (c[(k + 1) % 3] - c[k]).norm();
-      if (g.parent[f] >= 0) {
-        // The hinge is the edge whose both corners are the parent's.
-        const auto& pc = g.corners[g.parent[f]];
-        for (int k = 0; k < 3; ++k) {
-          auto at_parent = [&](const Vec2& v) { return v == pc[0] || v == pc[1] || v == pc[2]; };
-          if (at_parent(c[k]) && at_parent(c[(k + 1) % 3])) {
-            outline -= 2 * (c[(k + 1) % 3] - c[k]).norm();
-            break;
-          }
-        }
-      }
-    }
-    if (area > 0) g.compactness_sum += outline * scale / std::sqrt(area * scale * scale);
-  }
+  g.compactness_sum = compactness_sum(g, scale);
   return g;
 }
 
