@@ -9,6 +9,7 @@
 // packer's layouts, with the compact and the bottom-up split, as DIR/HEIGHTmm-default.pdf, -bottom-up.pdf.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -52,10 +53,12 @@ double paper_use(const Sheets& sheets, double margin) {
   return printable > 0 ? ink / printable : 0;
 }
 
-/// Median outline length / sqrt(area) of the parts of the pieces that were split (0 when none was), at the
-/// layout's scale (the split net is rebuilt from the sheets' parts: which faces each piece holds).
-double median_compactness(const Mesh& mesh, const Net& net, const Sheets& sheets, const LayoutOptions& o) {
-  SplitOptions so;  // the first split layout_sheets makes; its parts are what the compactness is about
+/// Outline over sqrt(area) of all the parts of the pieces that were split, together: Σ outline / sqrt(Σ area)
+/// (0 when none was), the cutter's path per size, at the layout's scale. For the parts of the first split
+/// layout_sheets makes (parts split again for their tabs are not in it). A mean of per-part ratios would
+/// favour many small parts: a net's outline grows with its faces, its sqrt(area) with their square root.
+double split_outline_ratio(const Mesh& mesh, const Net& net, const Sheets& sheets, const LayoutOptions& o) {
+  SplitOptions so;
   so.width = o.paper.width - 2 * o.margin;
   so.height = o.paper.height - 2 * o.margin - 6;
   so.scale = sheets.scale / net.scale;
@@ -66,12 +69,18 @@ double median_compactness(const Mesh& mesh, const Net& net, const Sheets& sheets
   const SplitResult r = split_net(net, so);
   std::vector<int> parts(net.pieces.size(), 0);
   for (int s : r.source) ++parts[s];
-  std::vector<double> c;
-  for (size_t i = 0; i < r.net.pieces.size(); ++i)
-    if (parts[r.source[i]] > 1) c.push_back(part_compactness(r.net, r.net.pieces[i], so.scale));
-  if (c.empty()) return 0;
-  std::sort(c.begin(), c.end());
-  return c[c.size() / 2];
+  double outline = 0, area = 0;
+  for (size_t i = 0; i < r.net.pieces.size(); ++i) {
+    if (parts[r.source[i]] < 2) continue;
+    double a = 0;
+    for (int f : r.net.pieces[i].faces) {
+      const auto& c = r.net.corners[f];
+      a += polygon_area({c[0] * so.scale, c[1] * so.scale, c[2] * so.scale});
+    }
+    outline += part_compactness(r.net, r.net.pieces[i], so.scale) * std::sqrt(a);
+    area += a;
+  }
+  return area > 0 ? outline / std::sqrt(area) : 0;
 }
 
 }  // namespace
@@ -144,9 +153,9 @@ int main(int argc, char** argv) {
         std::sort(seconds.begin(), seconds.end());
         if (!pdf_dir.empty() && packing == Packing::Fewest)
           render_sheets(sheets, Profile{}, pdf_dir + "/" + std::to_string(static_cast<int>(height)) + "mm-" + name + ".pdf");
-        std::printf("  %s %zu pages %.0f%% %.2f s (%zu parts, compactness %.2f);", name, sheets.pages.size(),
+        std::printf("  %s %zu pages %.0f%% %.2f s (%zu parts, outline %.1f);", name, sheets.pages.size(),
                     100 * paper_use(sheets, o.margin), seconds[seconds.size() / 2], sheets.pieces.size(),
-                    median_compactness(mesh, unfolded.net, sheets, o));
+                    split_outline_ratio(mesh, unfolded.net, sheets, o));
       }
       std::printf("\n");
     }

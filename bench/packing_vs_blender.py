@@ -8,7 +8,8 @@ faces), bench_packing lays out one net at 100, 200 and 400 mm with every packer;
 unfolds and exports the same OBJ at each height (bench/blender_paper_model.py). Prints a Markdown table;
 "bottom-up" is the default packer on the parts of the previous split rule (SplitStrategy::BottomUp), the
 baseline of the compact split, measured in the same run. Each cell: pages, paper use, seconds (median of
-3), and for the default and bottom-up the parts and their median outline / sqrt(area).
+3), and for the default and bottom-up the parts and the outline over sqrt(area) of the split pieces' parts
+together (the cutter's path per size: lower is more compact).
 """
 import os
 import re
@@ -47,7 +48,7 @@ for name, path, faces in CASES:
     for height, row in zip(HEIGHTS, rows):
         cells = []
         for packer in ("skyline", "shelf", "nest", "default", "bottom-up"):
-            m = re.search(" " + packer + r" (\d+) pages (\d+)% ([0-9.]+) s \((\d+) parts, compactness ([0-9.]+)\)",
+            m = re.search(" " + packer + r" (\d+) pages (\d+)% ([0-9.]+) s \((\d+) parts, outline ([0-9.]+)\)",
                           row)
             cell = "%s p, %s %%, %s s" % (m.group(1), m.group(2), m.group(3))
             if packer in ("default", "bottom-up"):
