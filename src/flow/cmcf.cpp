@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "flow/flow_common.h"
+#include "flow/intrinsic_delaunay.h"
 
 namespace flowfold::flow_detail {
 namespace {
@@ -10,7 +11,7 @@ namespace {
 class CmcfFlow final : public Flow {
  public:
   explicit CmcfFlow(const Mesh& mesh) : faces_(mesh.faces), input_(placement_of(mesh.positions, mesh.faces)) {
-    L0_ = cotan_laplacian(normalized(mesh.positions, faces_), faces_);
+    L0_ = intrinsic_delaunay_laplacian(normalized(mesh.positions, faces_), faces_);
     // Von Neumann bound of the paper: t < 1/(2 λ_max) with λ_max of the (scale-free) stiffness −L₀.
     const double lambda = largest_eigenvalue(-L0_);
     t_max_ = lambda > 0.0 ? 0.99 / (2.0 * lambda) : 1e-2;

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "flow/intrinsic_delaunay.h"
 #include "flow_meshes.h"
+#include "mesh/generators_shapes.h"
 #include "mesh/generators.h"
 #include "mesh/operators.h"
 
@@ -102,4 +104,64 @@ TEST_CASE("quasi-conformal distortion: 1 for similarities, the stretch ratio for
         doctest::Approx(3.0));
   // Degenerate target: infinite, never NaN.
   CHECK(std::isinf(quasi_conformal_distortion(a, b, c, a, b, a)));
+}
+
+namespace {
+
+// Smallest off-diagonal entry of L (a negative one is a negative cotan weight), leaving out pairs of boundary
+// vertices when `boundary` is given: a boundary edge has one triangle, and no flip changes its angle.
+double smallest_weight(const SparseMatrix& L, const std::vector<bool>& boundary = {}) {
+  double w = 0.0;
+  for (int k = 0; k < L.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(L, k); it; ++it) {
+      if (it.row() == it.col()) continue;
+      if (!boundary.empty() && boundary[it.row()] && boundary[it.col()]) continue;
+      w = std::min(w, it.value());
+    }
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("intrinsic Delaunay Laplacian: no negative weight, still exact on a flat domain's linear functions") {
+  // A strongly sheared grid: every square's diagonal cuts it into an obtuse pair (negative cotan weights).
+  Mesh m = test::make_flat_grid(8);
+  for (Vec3& p : m.positions) p.x() += 1.5 * p.y();
+  const std::vector<bool> boundary = boundary_vertices(m.num_vertices(), m.faces);
+  REQUIRE(smallest_weight(cotan_laplacian(m.positions, m.faces), boundary) < -0.1);
+  IntrinsicDelaunayReport report;
+  const SparseMatrix L = intrinsic_delaunay_laplacian(m.positions, m.faces, &report);
+  CHECK(report.complete);
+  CHECK(report.flips > 0);
+  CHECK(smallest_weight(L, boundary) >= -1e-12);
+  CHECK((SparseMatrix(L.transpose()) - L).norm() < 1e-12);
+  CHECK((L * Eigen::VectorXd::Ones(m.num_vertices())).norm() < 1e-10);
+  // In the plane the intrinsic flips are real flips: linear precision holds at every interior vertex.
+  Eigen::VectorXd f(m.num_vertices());
+  for (int i = 0; i < m.num_vertices(); ++i) f[i] = 2.0 * m.positions[i].x() - 3.0 * m.positions[i].y() + 1.0;
+  const Eigen::VectorXd Lf = L * f;
+  for (int i = 0; i < m.num_vertices(); ++i)
+    if (!boundary[i]) CHECK(std::abs(Lf[i]) < 1e-10);
+}
+
+TEST_CASE("intrinsic Delaunay Laplacian: the cotan Laplacian where the mesh is Delaunay; a cactus's weights made >= 0") {
+  const Mesh sphere = make_icosphere(3);
+  IntrinsicDelaunayReport report;
+  const SparseMatrix L = intrinsic_delaunay_laplacian(sphere.positions, sphere.faces, &report);
+  CHECK(report.flips == 0);
+  CHECK((L - cotan_laplacian(sphere.positions, sphere.faces)).norm() < 1e-12);
+
+  const Mesh cactus = make_capsule_cactus(8);
+  REQUIRE(smallest_weight(cotan_laplacian(cactus.positions, cactus.faces)) < 0.0);
+  const SparseMatrix Lc = intrinsic_delaunay_laplacian(cactus.positions, cactus.faces, &report);
+  CHECK(report.complete);
+  CHECK(report.flips > 0);
+  CHECK(smallest_weight(Lc) >= -1e-12);
+  CHECK((Lc * Eigen::VectorXd::Ones(cactus.num_vertices())).norm() < 1e-9);
+  // Still negative semi-definite: -x^T L x is a sum of non-negative weights times squared differences.
+  for (int c = 0; c < 3; ++c) {
+    Eigen::VectorXd x(cactus.num_vertices());
+    for (int i = 0; i < cactus.num_vertices(); ++i) x[i] = cactus.positions[i][c];
+    CHECK(x.dot(Lc * x) <= 1e-12);
+  }
 }

@@ -107,3 +107,19 @@ TEST_CASE("cMCF reaches a near-sphere on a bumpy sphere and an elongated blob; I
     }
   }
 }
+
+TEST_CASE("cMCF on a capsule cactus: no triangle folds (the intrinsic Delaunay stiffness), the arms drawn in") {
+  // With the input's cotan weights, negative across its obtuse triangles, step 10 folded triangles over
+  // (sphericity 1.68 where it stopped); with the intrinsic Delaunay weights the schedule runs its course.
+  const Mesh m = make_capsule_cactus(8);
+  const Outcome o = flow_to_sphere(FlowKind::kCmcf, m);
+  const FlowHistory& h = o.result.history;
+  CAPTURE(std::string(schedule_stop_name(o.result.stop)));
+  CHECK(o.result.stop != ScheduleStop::kDegenerate);
+  CHECK(o.result.stop != ScheduleStop::kSolverFailed);
+  CHECK(o.inverted == 0);
+  // Measured: 0.0568 after 25 steps (converged), from 0.95; the arms' tips shrink to 1e-3 of their area.
+  CHECK(sphericity(h.positions.back(), m.faces) < 0.06);
+  CHECK(o.min_quality_ratio > 0.05);
+  CHECK(h.energy.back() < 1.1 * 4.0 * std::numbers::pi);
+}
