@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "approx/hausdorff.h"
 #include "flow/flow.h"
 #include "flow/schedule.h"
 #include "flow/shape_measures.h"
@@ -87,7 +88,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
   }
   std::printf("%-6s %-7s %6s %6s %9s %9s %8s %10s %10s %8s %9s %s\n", "flow", "shape", "faces", "steps", "to_sphere",
-              "sphere_s", "total_s", "sphericity", "min_qual", "min_area", "qc_max", "stop");
+              "sphere_s", "total_s", "sphericity", "min_qual", "min_area", "qc_max", "stop [aef: surface deviation]");
   for (const std::string& shape : shapes) {
     for (int target : sizes) {
       const Mesh mesh = make_shape(shape, target);
@@ -111,9 +112,19 @@ int main(int argc, char** argv) {
         const double final_measure = kind == FlowKind::kAef
                                          ? relative_displacement(mesh.positions, h.positions.back())
                                          : sphericity(h.positions.back(), mesh.faces);
-        std::printf("%-6s %-7s %6d %6d %9d %9.3f %8.3f %10.4f %10.2e %8.1e %9.3g %s\n", flow_name(kind), shape.c_str(),
+        // AEF moves vertices along the surface as it evens the angles: how far the surface itself moved is the
+        // Hausdorff distance between input and result over the input's diagonal (no alignment: same placement).
+        std::string deviation;
+        if (kind == FlowKind::kAef) {
+          const double d = hausdorff_distance(mesh.positions, mesh.faces, h.positions.back(), mesh.faces) /
+                           bounding_box(mesh.positions).diagonal();
+          char buf[32];
+          std::snprintf(buf, sizeof buf, " %.4f", d);
+          deviation = buf;
+        }
+        std::printf("%-6s %-7s %6d %6d %9d %9.3f %8.3f %10.4f %10.2e %8.1e %9.3g %s%s\n", flow_name(kind), shape.c_str(),
                     mesh.num_faces(), h.steps(), last.steps_to_sphere, median(to_sphere), median(total), final_measure,
-                    min_quality, min_area, qc_max, schedule_stop_name(last.result.stop));
+                    min_quality, min_area, qc_max, schedule_stop_name(last.result.stop), deviation.c_str());
         std::fflush(stdout);
       }
     }
