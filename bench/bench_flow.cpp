@@ -3,7 +3,7 @@
 // triangle on the way (smallest quality and area ratio against the input, largest quasi-conformal distortion)
 // and why it stopped. Seconds are the median of --runs runs (setup included). AEF, which keeps the shape,
 // reports its largest vertex displacement relative to the diagonal instead of reaching the sphere.
-// Usage: bench_flow [--quick] [--flow NAME] [--shape blob|cactus|bumpy] [--faces N] [--steps BUDGET] [--runs N]
+// Usage: bench_flow [--quick] [--flow NAME] [--shape blob|cactus|bumpy] [--faces N] [--steps BUDGET] [--runs N] [--tolerance T]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--faces") && i + 1 < argc) sizes = {std::atoi(argv[++i])};
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) options.max_steps = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    if (!std::strcmp(argv[i], "--tolerance") && i + 1 < argc) options.energy_tolerance = std::atof(argv[++i]);
   }
   std::printf("%-6s %-7s %6s %6s %9s %9s %8s %10s %10s %8s %9s %s\n", "flow", "shape", "faces", "steps", "to_sphere",
               "sphere_s", "total_s", "sphericity", "min_qual", "min_area", "qc_max", "stop [aef: surface deviation]");
