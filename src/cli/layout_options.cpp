@@ -18,6 +18,33 @@
 
 namespace flowfold::cli {
 
+namespace {
+
+/// The flag that sets a LayoutOptions field: the library says "the margin must be ...", the user reads
+/// "--margin must be ...".
+const char* flag_of(const std::string& option) {
+  if (option == "margin") return "--margin";
+  if (option == "tab_width") return "--tab-width";
+  if (option == "tab_angle") return "--tab-angle";
+  if (option == "flat_angle") return "--flat-angle";
+  if (option == "min_font") return "--min-font";
+  if (option == "paper") return "--paper";
+  return nullptr;
+}
+
+/// layout_sheets with its option errors named by the flags that set them.
+Sheets layout_sheets_for_cli(const Mesh& mesh, const Net& net, const LayoutOptions& lo) {
+  try {
+    return layout_sheets(mesh, net, lo);
+  } catch (const LayoutOptionError& e) {
+    const char* flag = flag_of(e.option);
+    if (!flag) throw;
+    throw UsageError(flag + e.detail);
+  }
+}
+
+}  // namespace
+
 void add_layout_options(CLI::App* cmd, LayoutCliOptions& o) {
   const std::string g = "Layout and output";
   cmd->add_option("--paper", o.paper, "Paper: a4, letter, a3, legal or WxH in mm (default: the profile's, a4)")->group(g);
@@ -99,8 +126,8 @@ LayoutOptions layout_options(const LayoutCliOptions& o, const Profile& profile) 
   const std::string paper = !o.paper.empty() ? o.paper : !profile.paper.empty() ? profile.paper : "a4";
   try {
     lo.paper = parse_paper(paper);
-  } catch (const UsageError& e) {
-    throw UsageError(e.message() + did_you_mean(paper, {"a4", "a3", "letter", "legal"}));
+  } catch (const LayoutOptionError& e) {
+    throw UsageError(flag_of(e.option) + e.detail + did_you_mean(paper, {"a4", "a3", "letter", "legal"}));
   }
   lo.landscape = o.landscape;
   lo.margin = o.margin != 0 ? o.margin : profile.margin != 0 ? profile.margin : 10;
@@ -141,7 +168,7 @@ void lay_out_probe(LayoutOptions lo, const Profile& profile) {
   net.parent = {-1};
   net.corners = {{Vec2(0, 0), Vec2(1, 0), Vec2(0, std::sqrt(2.0))}};
   net.pieces = {NetPiece{0, {0}}};
-  const Sheets sheets = layout_sheets(mesh, net, lo);
+  const Sheets sheets = layout_sheets_for_cli(mesh, net, lo);
   if (profile.cutter.marks == "silhouette")
     for (const Page& page : sheets.pages)
       if (!keeps_clear(page, silhouette_type1_marks(page.width, page.height)))
@@ -202,7 +229,7 @@ Sheets lay_out_sheets(const Mesh& mesh, const Net& net, const SheetPlan& plan, c
                                          : std::string();
   lo.notes = notes;
   lo.approximation_deviation = approximation_deviation;
-  Sheets sheets = layout_sheets(mesh, net, lo);
+  Sheets sheets = layout_sheets_for_cli(mesh, net, lo);
   const int guide_pages = guide_page_count(sheets, plan.guide);
   if (guide_pages > 0) renumber_pages(sheets, static_cast<int>(sheets.pages.size()) + guide_pages);
   if (plan.profile.cutter.marks == "silhouette")

@@ -10,6 +10,7 @@
 #include "layout/geometry2d.h"
 #include "layout/labels.h"
 #include "layout/layouter.h"
+#include "layout/option_error.h"
 #include "layout/split.h"
 #include "layout/tabs.h"
 #include "mesh/topology.h"
@@ -31,12 +32,12 @@ std::string format_size(double v) {
 
 void Layouter::validate() const {
   if (!(opt_.margin >= kMinMargin - 1e-9))
-    throw UsageError("--margin must be at least " + format_number(kMinMargin, 2) + " mm (printers cannot print closer "
-                     "to the edge), got " + format_number(opt_.margin, 2));
-  if (!(opt_.tab_width > 0 && opt_.tab_width <= 50)) throw UsageError("--tab-width must be in (0, 50] mm");
-  if (!(opt_.tab_angle >= 5 && opt_.tab_angle <= 90)) throw UsageError("--tab-angle must be in [5, 90] degrees");
-  if (!(opt_.flat_angle >= 0 && opt_.flat_angle < 180)) throw UsageError("--flat-angle must be in [0, 180) degrees");
-  if (!(opt_.min_font >= 1 && opt_.min_font <= 36)) throw UsageError("--min-font must be in [1, 36] pt");
+    throw LayoutOptionError("margin", "the margin", " must be at least " + format_number(kMinMargin, 2) +
+                                " mm (printers cannot print closer to the edge), got " + format_number(opt_.margin, 2));
+  if (!(opt_.tab_width > 0 && opt_.tab_width <= 50)) throw LayoutOptionError("tab_width", "the tab width", " must be in (0, 50] mm");
+  if (!(opt_.tab_angle >= 5 && opt_.tab_angle <= 90)) throw LayoutOptionError("tab_angle", "the tab angle", " must be in [5, 90] degrees");
+  if (!(opt_.flat_angle >= 0 && opt_.flat_angle < 180)) throw LayoutOptionError("flat_angle", "the flat angle", " must be in [0, 180) degrees");
+  if (!(opt_.min_font >= 1 && opt_.min_font <= 36)) throw LayoutOptionError("min_font", "the smallest font", " must be in [1, 36] pt");
   if (!(opt_.piece_gap >= 0 && opt_.piece_gap <= 50)) throw UsageError("piece gap must be in [0, 50] mm");
   if (!(opt_.tile_overlap >= 0 && opt_.tile_overlap <= 50)) throw UsageError("tile overlap must be in [0, 50] mm");
   if (opt_.size_mode != SizeMode::Fit && !(opt_.size > 0 && std::isfinite(opt_.size) && opt_.size < 1e9))
@@ -58,8 +59,8 @@ void Layouter::setup_pages() {
   page_h_ = opt_.landscape ? opt_.paper.width : opt_.paper.height;
   const double m = opt_.margin;
   if (page_w_ - 2 * m < 40 || page_h_ - 2 * m - kFooter < 40)
-    throw UsageError("--margin " + format_number(m, 1) + " mm leaves no room on a " + format_number(page_w_, 1) + " × " +
-                     format_number(page_h_, 1) + " mm page");
+    throw LayoutOptionError("margin", "the margin", " " + format_number(m, 1) + " mm leaves no room on a " +
+                                                    format_number(page_w_, 1) + " × " + format_number(page_h_, 1) + " mm page");
   printable_ = {m, m, page_w_ - m, page_h_ - m};
   // The title block: two text rows, then the scale bar and the legend, wrapped to the printable width.
   const double width = printable_.width();
@@ -83,7 +84,8 @@ double Layouter::fit_scale() const {
   const double inv = 1.0 / net_->scale;  // net units → model units
   const double pad = opt_.tabs == TabMode::None ? 0.5 : opt_.tab_width + 0.5;
   const double aw = area_first_.width() - 2 * pad, ah = area_first_.height() - 2 * pad;
-  if (aw <= 1 || ah <= 1) throw UsageError("--tab-width " + format_number(opt_.tab_width, 1) + " mm leaves no room on the page");
+  if (aw <= 1 || ah <= 1)
+    throw LayoutOptionError("tab_width", "the tab width", " " + format_number(opt_.tab_width, 1) + " mm leaves no room on the page");
   double scale = INFINITY;
   for (const NetPiece& piece : net_->pieces) {
     std::vector<Vec2> pts;

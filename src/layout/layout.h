@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/resource_limits.h"
+#include "layout/option_error.h"
 #include "layout/paper.h"
 #include "layout/sheets.h"
 #include "layout/split.h"
@@ -78,10 +79,11 @@ struct LayoutOptions {
 };
 
 /// Lays out `net` (the unfolding of `mesh`). Deterministic.
-/// \throw UsageError for impossible options (margin too small or too large for the paper, tab sizes out of
-///        range), TopologyError when the net does not match the mesh.
-/// With `Oversize::Split` and an explicit size, pieces larger than a page are first cut into parts along
-/// their unfold tree (layout/split.h); a single face larger than a page is still tiled.
+/// \throw LayoutOptionError for an option out of range (margin too small or too large for the paper, tab sizes,
+///        angles, font), UsageError for other impossible requests, TopologyError when the net does not match
+///        the mesh.
+/// With `Oversize::Split` and an explicit size, pieces larger than a page are first cut into parts
+/// (layout/split.h); a single face larger than a page is still tiled.
 Sheets layout_sheets(const Mesh& mesh, const Net& net, const LayoutOptions& options);
 
 }  // namespace flowfold

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "layout/option_error.h"
 
 namespace flowfold {
 
@@ -33,9 +34,9 @@ PaperSize parse_paper(const std::string& spec) {
   PaperSize p;
   if (sep == std::string::npos || !parse_number(s.substr(0, sep), p.width) ||
       !parse_number(s.substr(sep + sep_len), p.height))
-    throw UsageError("--paper: expected a4, a3, letter, legal or WxH in mm, got '" + spec + "'");
+    throw LayoutOptionError("paper", "paper size", ": expected a4, a3, letter, legal or WxH in mm, got '" + spec + "'");
   if (p.width < 50 || p.height < 50 || p.width > 5000 || p.height > 5000)
-    throw UsageError("--paper: each side must be between 50 and 5000 mm, got '" + spec + "'");
+    throw LayoutOptionError("paper", "paper size", ": each side must be between 50 and 5000 mm, got '" + spec + "'");
   return p;
 }
 

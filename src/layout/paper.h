@@ -2,6 +2,8 @@
 // Paper sizes by name or as "WxH" in millimetres.
 #include <string>
 
+#include "layout/option_error.h"
+
 namespace flowfold {
 
 struct PaperSize {
@@ -9,7 +11,7 @@ struct PaperSize {
 };
 
 /// "a4", "a3", "letter", "legal" (any case) or "WxH" / "W×H" in mm (e.g. "300x200").
-/// \throw UsageError for an unknown name or a size outside 50..5000 mm.
+/// \throw LayoutOptionError (option "paper") for an unknown name or a size outside 50..5000 mm.
 PaperSize parse_paper(const std::string& spec);
 
 }  // namespace flowfold

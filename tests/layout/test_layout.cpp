@@ -390,6 +390,49 @@ TEST_CASE("bad options and mismatched nets are typed errors") {
   CHECK_THROWS_AS(layout_sheets(m, bad, LayoutOptions{}), TopologyError);
 }
 
+TEST_CASE("option errors name the option, never a command-line flag") {
+  const Mesh m = make_cube(1.0);
+  const Net net = tabu_net(m);
+  struct Bad {
+    const char* option;
+    LayoutOptions o;
+  };
+  std::vector<Bad> bad;
+  auto with = [&](const char* option, auto set) {
+    LayoutOptions o;
+    set(o);
+    bad.push_back({option, o});
+  };
+  with("margin", [](LayoutOptions& o) { o.margin = 5; });
+  with("margin", [](LayoutOptions& o) { o.margin = 100; });
+  with("tab_width", [](LayoutOptions& o) { o.tab_width = 0; });
+  with("tab_angle", [](LayoutOptions& o) { o.tab_angle = 0; });
+  with("flat_angle", [](LayoutOptions& o) { o.flat_angle = 180; });
+  with("min_font", [](LayoutOptions& o) { o.min_font = 40; });
+  for (const Bad& b : bad) {
+    INFO(b.option);
+    try {
+      layout_sheets(m, net, b.o);
+      FAIL("no error");
+    } catch (const LayoutOptionError& e) {
+      CHECK(e.option == b.option);
+      CHECK(std::string(e.what()).find("--") == std::string::npos);
+      CHECK(std::string(e.what()).size() > e.detail.size());  // the subject in words, then the detail
+      CHECK(std::string(e.what()).find(e.detail) != std::string::npos);
+      CHECK(e.code() == kExitUsage);
+    }
+  }
+  for (const char* spec : {"b5", "10x10"}) {
+    try {
+      parse_paper(spec);
+      FAIL("no error");
+    } catch (const LayoutOptionError& e) {
+      CHECK(e.option == "paper");
+      CHECK(std::string(e.what()).find("--") == std::string::npos);
+    }
+  }
+}
+
 TEST_CASE("layout is deterministic") {
   const Mesh m = make_icosphere(1);
   const Net net = face_pieces_net(m);
