@@ -149,6 +149,10 @@ void dissolve_across(GrownParts& g, const NetPiece& piece, const std::vector<Tri
     }
     return hull[p];
   };
+  // Children per face within its part (a part is a tree: a face's parent is in its part).
+  std::vector<int> kids(n, 0);
+  for (int f : pf)
+    if (g.parent[f] >= 0) ++kids[local[g.parent[f]]];
   std::vector<int> order(k);
   for (int p = 0; p < k; ++p) order[p] = p;
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area[a] < area[b]; });
@@ -162,15 +166,14 @@ void dissolve_across(GrownParts& g, const NetPiece& piece, const std::vector<Tri
       std::array<Vec2, 3> old_corners;
     };
     std::vector<Move> moves;
-    for (bool progress = true; progress && !g.parts[p].faces.empty();) {
-      progress = false;
+    // Passes over the part's faces until it empties or nothing moves; at most 16, which bounds the work on a
+    // large part that will not empty (each pass tests its leaves against their neighbours' faces).
+    for (int pass = 0, progress = 1; progress && pass < 16 && !g.parts[p].faces.empty(); ++pass) {
+      progress = 0;
       const std::vector<int> members = g.parts[p].faces;
       for (auto it = members.rbegin(); it != members.rend(); ++it) {
         const int f = *it;
-        int children = 0, child = -1;
-        for (int h : g.parts[p].faces)
-          if (g.parent[h] == f) ++children, child = h;
-        if (children + (g.parent[f] >= 0) > 1) continue;  // not a leaf of the part's tree
+        if (kids[local[f]] + (g.parent[f] >= 0) > 1) continue;  // not a leaf of the part's tree
         for (const Across& x : adj[local[f]]) {
           const int q = part_of[x.other];
           if (q == p || dead[q]) continue;
@@ -192,19 +195,24 @@ void dissolve_across(GrownParts& g, const NetPiece& piece, const std::vector<Tri
           Move mv{f, g.parent[f], q, -1, -1, g.corners[f]};
           auto& pfaces = g.parts[p].faces;
           pfaces.erase(std::find(pfaces.begin(), pfaces.end(), f));
-          if (g.parent[f] < 0 && child >= 0) {  // the root leaves: its one child roots the part
+          if (g.parent[f] >= 0) {
+            --kids[local[g.parent[f]]];
+          } else if (kids[local[f]] == 1) {  // the root leaves: its one child roots the part
+            const int child = *std::find_if(pfaces.begin(), pfaces.end(), [&](int h) { return g.parent[h] == f; });
             mv.new_root = child;
-            mv.new_root_parent = g.parent[child];
+            mv.new_root_parent = f;
             g.parent[child] = -1;
+            --kids[local[f]];
             g.parts[p].root = child;
           }
           g.parent[f] = pf[x.other];
+          ++kids[x.other];
           g.corners[f] = t;
           g.parts[q].faces.push_back(f);
           part_of[local[f]] = q;
           hull[q] = std::move(h);
           moves.push_back(mv);
-          progress = true;
+          progress = 1;
           break;
         }
       }
@@ -217,10 +225,12 @@ void dissolve_across(GrownParts& g, const NetPiece& piece, const std::vector<Tri
     for (auto it = moves.rbegin(); it != moves.rend(); ++it) {
       g.parts[it->to].faces.pop_back();
       dirty[it->to] = 1;
+      --kids[local[g.parent[it->face]]];
+      if (it->old_parent >= 0) ++kids[local[it->old_parent]];
       g.parent[it->face] = it->old_parent;
       g.corners[it->face] = it->old_corners;
       part_of[local[it->face]] = p;
-      if (it->new_root >= 0) g.parent[it->new_root] = it->new_root_parent;
+      if (it->new_root >= 0) g.parent[it->new_root] = it->new_root_parent, ++kids[local[it->face]];
     }
     g.parts[p] = saved;
   }
