@@ -13,8 +13,11 @@ namespace flowfold {
 struct ScanCleanupOptions {
   int debris_faces = 10;           ///< a component of fewer faces ...
   double debris_area = 1e-3;       ///< ... and less than this share of the whole area is debris
-  int hole_edges = 32;             ///< a boundary loop of at most this many edges ...
-  double hole_perimeter = 0.1;     ///< ... and a perimeter of at most this × the bounding-box diagonal is a pinhole
+  /// A boundary loop of at most this many edges and a perimeter of at most hole_perimeter × the bounding-box
+  /// diagonal is a pinhole. 32 and 0.1 left two holes of 30-39 edges (10-12 % of the diagonal, 12 mm round on
+  /// an A4 sheet) in the Stanford dragon res2, each a knot of tiny faces the decimater could not thin out.
+  int hole_edges = 64;
+  double hole_perimeter = 0.15;
 };
 
 struct ScanCleanupReport {
