@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """What a first-time user gets from `flowfold MODEL -o x.pdf` with no options (issue 18's benchmark).
 
-    python3 bench/buildable_defaults.py FLOWFOLD MODELS_DIR [RUNS] [-- EXTRA OPTIONS]
+    python3 bench/buildable_defaults.py FLOWFOLD MODELS_DIR [RUNS] [--model PATH]... [-- EXTRA OPTIONS]
+
+--model adds a model file after the ten (e.g. the Stanford dragon res2, which tests/fetch-test-models.sh leaves
+gzipped: zcat .../dragon_vrip_res2.ply.gz > res2.ply).
 
 For each real model: wall seconds (median of RUNS, default 3), faces unfolded (after `--faces auto`), pieces,
 pages, the median printed edge, the median and smallest edge-id font size read back from the PDF (qpdf's
@@ -59,13 +62,18 @@ def main():
     if "--" in args:
         extra = args[args.index("--") + 1:]
         args = args[:args.index("--")]
+    added = []
+    while "--model" in args:
+        i = args.index("--model")
+        added.append(args[i + 1])
+        del args[i:i + 2]
     flowfold, models = args[0], args[1]
     runs = int(args[2]) if len(args) > 2 else 3
     print("| model | faces in | faces unfolded | pieces | pages | median edge mm | ids median / min pt | tabs | ids over lines | s |")
     print("| --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: |")
     with tempfile.TemporaryDirectory() as tmp:
-        for rel in MODELS:
-            path = os.path.join(models, rel)
+        for rel in MODELS + added:
+            path = os.path.join(models, rel)  # an absolute --model stays as it is
             if not os.path.exists(path):
                 continue
             pdf = os.path.join(tmp, "x.pdf")

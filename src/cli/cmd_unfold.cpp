@@ -161,7 +161,7 @@ std::string seams_part(const Mesh& mesh, const UnfoldOutcome& r, double mm_per_u
 // The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
 // they were made, the worst distance, time, the files written.
 void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r, const FaceBudgetReport& budget,
-                   double min_edge, const SheetsWritten& sheets, const std::string& written) {
+                   double min_edge, double enlarged, const SheetsWritten& sheets, const std::string& written) {
   std::vector<std::string> parts;
   const size_t pieces = r.net.pieces.size();
   std::string head = std::to_string(mesh.num_faces()) + " faces, " + plural(static_cast<long>(pieces), "piece") + ", " +
@@ -196,14 +196,19 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
     const std::string cleaned = budget.cleanup.summary();
     parts.push_back("decimated from " + grouped(budget.from) + " to " + grouped(budget.to) + " faces" + buf +
                     (cleaned.empty() ? "" : " after it " + cleaned) +
-                    (budget.suggestion.empty() ? "" : " (" + budget.suggestion + ", --faces all keeps every face)"));
+                    (budget.suggestion.empty() || enlarged > 0 ? "" : " (" + budget.suggestion + ", --faces all keeps every face)"));
   }
   if (sheets.scale > 0) {
     char buf[160];
     const double printed = median_edge_length(mesh) * sheets.scale;
     std::snprintf(buf, sizeof buf, "median printed edge %.1f mm", printed);
     parts.push_back(buf);
-    if (budget.floored && printed < min_edge) {
+    if (enlarged > 0) {
+      std::snprintf(buf, sizeof buf, "printed %.1f x larger than one page holds to reach --min-edge %.0f mm", enlarged,
+                    min_edge);
+      parts.push_back(buf);
+    }
+    if (budget.floored && printed < 0.99 * min_edge) {
       std::snprintf(buf, sizeof buf,
                     "below --min-edge %.0f mm even decimated (small parts or kept edges): give a larger size", min_edge);
       parts.push_back(buf);
@@ -229,7 +234,31 @@ struct Run {
   UnfoldOutcome result;
   FaceBudgetReport budget;
   Sheets sheets;
+  double enlarged = 0;  ///< > 0: laid out at this many times the page-fitting scale to reach --min-edge
 };
+
+// The title block's notes for `run`: what decimation and enlarging did.
+std::vector<std::string> round_notes(const Run& run, double min_edge) {
+  std::vector<std::string> notes;
+  if (run.budget.decimated)
+    notes.push_back("decimated from " + grouped(run.budget.from) + " to " + grouped(run.budget.to) +
+                    " faces to be cut by hand" +
+                    (run.budget.cleanup.changed() ? " (" + run.budget.cleanup.summary() + ")" : "") +
+                    (run.budget.suggestion.empty() || run.enlarged > 0 ? "" : "; more detail: " + run.budget.suggestion) +
+                    ", --faces all keeps every face");
+  if (run.enlarged > 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "printed %.1f x larger than one page holds, for edges of %.0f mm", run.enlarged,
+                  min_edge);
+    notes.push_back(buf);
+  }
+  return notes;
+}
+
+void lay_out(Run& run, const SheetPlan& plan, const LayoutCliOptions& layout, double min_edge = 0) {
+  run.sheets = lay_out_sheets(run.mesh, run.result.net, plan, layout, round_notes(run, min_edge),
+                              approximation_deviation(run.mesh, run.result));
+}
 
 Run run_once(const Mesh& loaded, const UnfoldArgs& args, const UnfoldPolicyOptions& options, const SheetPlan& plan,
              bool budget_applies, DecimationSource& shared, double known_scale, int exact_faces = 0) {
@@ -240,15 +269,7 @@ Run run_once(const Mesh& loaded, const UnfoldArgs& args, const UnfoldPolicyOptio
   const Topology topo = build_topology(run.mesh.num_vertices(), run.mesh.faces);
   run.result = unfold_mesh(run.mesh, topo, options);
   if (args.out.empty() || run.result.net.parent.empty()) return run;
-  std::vector<std::string> notes;
-  if (run.budget.decimated)
-    notes.push_back("decimated from " + grouped(run.budget.from) + " to " + grouped(run.budget.to) +
-                    " faces to be cut by hand" +
-                    (run.budget.cleanup.changed() ? " (" + run.budget.cleanup.summary() + ")" : "") +
-                    (run.budget.suggestion.empty() ? "" : "; more detail: " + run.budget.suggestion) +
-                    ", --faces all keeps every face");
-  run.sheets = lay_out_sheets(run.mesh, run.result.net, plan, args.layout, notes,
-                              approximation_deviation(run.mesh, run.result));
+  lay_out(run, plan, args.layout);
   return run;
 }
 
@@ -309,6 +330,24 @@ Run choose_round(std::vector<Run> rounds, double min_edge) {
     }
   }
   return std::move(rounds[chosen]);
+}
+
+// At most this many times the page-fitting scale (about nine times the pages) when enlarging.
+constexpr double kMaxEnlarge = 3.0;
+
+// Even decimated, a model of many small parts (or kept sharp edges) can stay below --min-edge at the scale
+// that fits it on a page (assimp's regr01, a building of 42 parts: 4.4 mm), and nobody can cut that: it is
+// laid out larger instead, at the scale that reaches --min-edge (kMaxEnlarge at most), over more pages with its
+// large pieces split. The plan the sheets were laid out by comes back.
+SheetPlan enlarge_to_min_edge(Run& run, const SheetPlan& plan, const LayoutCliOptions& layout, double min_edge) {
+  const double printed = printed_edge(run);
+  if (!run.budget.floored || !(printed > 0) || printed >= min_edge || run.sheets.scale <= 0) return plan;
+  SheetPlan larger = plan;
+  run.enlarged = std::min(kMaxEnlarge, min_edge / printed);
+  larger.layout.size_mode = SizeMode::Scale;
+  larger.layout.size = run.sheets.scale * run.enlarged;
+  lay_out(run, larger, layout, min_edge);
+  return larger;
 }
 
 std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
@@ -375,6 +414,9 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
         break;
     }
     Run run = choose_round(std::move(rounds), args->faces.min_edge);
+    SheetPlan used = plan;
+    if (budget_applies && args->faces.faces == "auto" && plan.layout.size_mode == SizeMode::Fit)
+      used = enlarge_to_min_edge(run, plan, args->layout, args->faces.min_edge);
     progress.clear();
     const Mesh& mesh = run.mesh;
     const UnfoldOutcome& result = run.result;
@@ -402,8 +444,10 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
                                     : "flowfold: " + args->path + " unfolded exactly");
     }
     SheetsWritten sheets;
-    if (!args->out.empty()) sheets = write_laid_out_sheets(run.sheets, mesh, plan, args->layout);
-    if (!global.quiet) print_summary(args->path, mesh, result, budget, args->faces.min_edge, sheets, written_part(sheets, others));
+    if (!args->out.empty()) sheets = write_laid_out_sheets(run.sheets, mesh, used, args->layout);
+    if (!global.quiet)
+      print_summary(args->path, mesh, result, budget, args->faces.min_edge, run.enlarged, sheets,
+                    written_part(sheets, others));
     return result.net.overlaps == 0 ? kExitOk : kExitIncomplete;
   };
 }

@@ -5,8 +5,10 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -157,5 +159,41 @@ TEST_CASE("a holed scan with debris (the Stanford dragon res4) with defaults: cl
   CHECK(job.net["source"]["faces"].get<int>() < 600);
   CHECK(job.net["pieces"].size() <= 5);
   CHECK(median_edge(job.net) * title_scale(job.text) >= 8.0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a model of many small parts that stays below --min-edge decimated is printed larger, over more pages") {
+  // One tetrahedron of 30 units and 30 of 1 unit (4 faces each: nothing to decimate), as a building with its
+  // small parts: fitted to the page, the large part's net sets the scale and the small parts' edges, most of
+  // the edges, print at about 4 mm.
+  const fs::path dir = scratch_dir("parts");
+  const fs::path model = dir / "parts.obj";
+  {
+    std::string obj;
+    auto tetrahedron = [&](int index, double x, double z, double size) {
+      char text[256];
+      const int b = 4 * index + 1;
+      std::snprintf(text, sizeof text, "v %g 0 %g\nv %g 0 %g\nv %g %g %g\nv %g 0 %g\nf %d %d %d\nf %d %d %d\nf %d %d %d\nf %d %d %d\n",
+                    x, z, x + size, z, x, size, z, x, z + size, b, b + 2, b + 1, b, b + 1, b + 3, b, b + 3, b + 2,
+                    b + 1, b + 2, b + 3);
+      obj += text;
+    };
+    tetrahedron(0, 0, 0, 30);
+    for (int i = 0; i < 30; ++i) tetrahedron(i + 1, 32 + 2 * (i % 6), 2 * (i / 6), 1);
+    std::ofstream(model) << obj;
+  }
+  const Job fit = run_job(model.string(), "--faces all", dir);  // what one page holds
+  REQUIRE(fit.code == 0);
+  REQUIRE(median_edge(fit.net) * title_scale(fit.text) < 8.0);
+  const Job job = run_job(model.string(), "", dir);
+  INFO(job.out);
+  REQUIRE(job.code == 0);
+  CHECK(job.net["source"]["faces"].get<int>() == 124);  // every part kept, the large one perhaps split to fit
+  const double scale = title_scale(job.text);
+  CHECK(median_edge(job.net) * scale >= 8.0 * 0.99);
+  CHECK(scale > title_scale(fit.text) * 1.2);
+  CHECK(job.out.find("larger than one page holds to reach --min-edge 8 mm") != std::string::npos);
+  CHECK(job.text.find("larger than one page holds") != std::string::npos);  // said on the sheet
+  CHECK(job.out.find("give a larger size") == std::string::npos);
   fs::remove_all(dir);
 }
