@@ -8,10 +8,10 @@
 namespace flowfold {
 
 struct LayoutOptionError : UsageError {
-  /// `option`: the LayoutOptions field at fault ("margin", "tab_width", "tab_angle", "flat_angle", "min_font",
-  /// "paper"); the message is `subject` + `detail`, e.g. "the margin" + " must be at least 6.35 mm ...".
-  LayoutOptionError(std::string option, const std::string& subject, std::string detail)
-      : UsageError(subject + detail), option(std::move(option)), detail(std::move(detail)) {}
+  /// `field`: the LayoutOptions field at fault ("margin", "tab_width", "tab_angle", "flat_angle", "min_font",
+  /// "paper"); the message is `subject` + `what_is_wrong`, e.g. "the margin" + " must be at least 6.35 mm ...".
+  LayoutOptionError(std::string field, const std::string& subject, std::string what_is_wrong)
+      : UsageError(subject + what_is_wrong), option(std::move(field)), detail(std::move(what_is_wrong)) {}
   std::string option;
   std::string detail;  ///< the message without its subject: " must be in (0, 50] mm", ": expected a4, ..."
 };
