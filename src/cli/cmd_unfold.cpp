@@ -208,9 +208,9 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
                     min_edge);
       parts.push_back(buf);
     }
-    if (budget.floored && printed < 0.99 * min_edge) {
-      std::snprintf(buf, sizeof buf,
-                    "below --min-edge %.0f mm even decimated (small parts or kept edges): give a larger size", min_edge);
+    if (budget.decimated && printed < 0.99 * min_edge) {
+      std::snprintf(buf, sizeof buf, "below --min-edge %.0f mm even decimated (%s): give a larger size", min_edge,
+                    budget.floored ? "small parts or kept edges" : "each net fits the page at another scale");
       parts.push_back(buf);
     }
   }
@@ -312,14 +312,17 @@ constexpr double kCoverageWanted = 0.95;
 
 // The round to write. A new face count gives a new net and so a new fitted scale, which can swing back and
 // forth, and more faces can mean fewer tabs that fit (thin faces, short edges kept as features): of the rounds
-// that reached --min-edge (or could not decimate further), the most detailed whose tab coverage is within
-// kCoverageGiven of the best of them (and at kCoverageWanted when one is); with none, the last round.
+// that reached --min-edge, the most detailed whose tab coverage is within kCoverageGiven of the best of them
+// (and at kCoverageWanted when one is). With none, the one with the longest printed edges times tab coverage:
+// a round the decimater could not bring down to its count can be a few large faces among tiny ones stuck
+// (the Stanford dragon at 75 000 faces: 88 faces, 4.7 mm, 42 % tabs, where the first round had 376 faces at
+// 6.8 mm and 85 %).
 Run choose_round(std::vector<Run> rounds, double min_edge) {
   double best = -1;
-  auto reached = [&](const Run& r) { return r.budget.floored || printed_edge(r) >= min_edge; };
+  auto reached = [&](const Run& r) { return printed_edge(r) >= min_edge; };
   for (const Run& r : rounds)
     if (reached(r)) best = std::max(best, tab_coverage(r.sheets));
-  int chosen = static_cast<int>(rounds.size()) - 1;
+  int chosen = 0;
   if (best >= 0) {
     const double floor = best >= kCoverageWanted ? std::max(best - kCoverageGiven, kCoverageWanted) : best - kCoverageGiven;
     chosen = -1;
@@ -328,6 +331,10 @@ Run choose_round(std::vector<Run> rounds, double min_edge) {
       if (!reached(r) || tab_coverage(r.sheets) < floor) continue;
       if (chosen < 0 || r.mesh.num_faces() > rounds[chosen].mesh.num_faces()) chosen = i;
     }
+  } else {
+    auto worth = [](const Run& r) { return printed_edge(r) * tab_coverage(r.sheets); };
+    for (int i = 1; i < static_cast<int>(rounds.size()); ++i)
+      if (worth(rounds[i]) > worth(rounds[chosen])) chosen = i;
   }
   return std::move(rounds[chosen]);
 }
