@@ -94,6 +94,8 @@ void OutputSet::add(const std::string& path, const std::function<void(const std:
 }
 
 void OutputSet::commit() {
+  // The renames take milliseconds; a signal waits for them, so the set is never left half renamed.
+  const CleanupSignalsHeld held;
   for (size_t i = 0; i < members_.size(); ++i) {
     const Member m = members_[i];
     if (std::rename(m.tmp.c_str(), m.path.c_str()) != 0) {

@@ -34,21 +34,6 @@ void remove_and_die(int sig) {
   std::raise(sig);
 }
 
-// Blocks the cleanup signals in this thread for its lifetime, and serialises changes across threads.
-class SignalsBlocked {
- public:
-  SignalsBlocked() {
-    sigset_t set;
-    sigemptyset(&set);
-    for (int s : kSignals) sigaddset(&set, s);
-    pthread_sigmask(SIG_BLOCK, &set, &old_);
-  }
-  ~SignalsBlocked() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
-
- private:
-  sigset_t old_;
-};
-
 void install_once() {
   static const bool installed = [] {
     struct sigaction action {};
@@ -68,11 +53,21 @@ void install_once() {
 
 }  // namespace
 
+// Also serialises registry changes against the handler: it cannot run in this thread while they are held.
+CleanupSignalsHeld::CleanupSignalsHeld() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int s : kSignals) sigaddset(&set, s);
+  pthread_sigmask(SIG_BLOCK, &set, &old_);
+}
+
+CleanupSignalsHeld::~CleanupSignalsHeld() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
 void register_temp_file(const std::string& path) {
   install_once();
   char* copy = ::strdup(path.c_str());
   if (copy == nullptr) return;
-  SignalsBlocked blocked;
+  CleanupSignalsHeld blocked;
   std::lock_guard<std::mutex> lock(registry_mutex());
   for (char*& slot : registry())
     if (slot == nullptr) {
@@ -85,7 +80,7 @@ void register_temp_file(const std::string& path) {
 void unregister_temp_file(const std::string& path) {
   char* gone = nullptr;
   {
-    SignalsBlocked blocked;
+    CleanupSignalsHeld blocked;
     std::lock_guard<std::mutex> lock(registry_mutex());
     for (char*& slot : registry())
       if (slot != nullptr && path == slot) {
@@ -98,7 +93,7 @@ void unregister_temp_file(const std::string& path) {
 }
 
 int registered_temp_files() {
-  SignalsBlocked blocked;
+  CleanupSignalsHeld blocked;
   std::lock_guard<std::mutex> lock(registry_mutex());
   int n = 0;
   for (char* p : registry()) n += p != nullptr;

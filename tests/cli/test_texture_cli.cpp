@@ -16,7 +16,13 @@ using namespace flowfold::test;
 
 namespace {
 
-std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+// Appended rather than "'" + s + "'": g++ 12 warns falsely (-Wrestrict) on that operator+ chain at -O2.
+std::string quoted(const std::filesystem::path& p) {
+  std::string q = "'";
+  q += p.string();
+  q += '\'';
+  return q;
+}
 
 /// The image XObjects of a PDF Cairo wrote (no object streams: every dictionary is plain text), each as the
 /// text of its dictionary. poppler's `pdfimages -list` does not see images drawn through tiling patterns,
