@@ -98,7 +98,8 @@ ReadResult read_off(std::string_view text, const ReadContext& context) {
   std::vector<int> corners;
   for (int64_t f = 0; f < nf; ++f) {
     int64_t n = next_int("polygon size");
-    if (n < 0 || n * 2 > static_cast<int64_t>(tokens.remaining()))
+    // n > remaining / 2 rather than n * 2 > remaining: a count near 2^63 overflowed (found by fuzz_off).
+    if (n < 0 || n > static_cast<int64_t>(tokens.remaining() / 2))
       fail("polygon " + std::to_string(f) + " claims " + std::to_string(n) + " corners");
     corners.clear();
     for (int64_t k = 0; k < n; ++k) {

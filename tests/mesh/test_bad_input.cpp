@@ -126,3 +126,18 @@ TEST_CASE("a symlink inside the model's folder that leads outside is refused") {
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("an OFF polygon size near 2^63 is refused by its value, not doubled past int64") {
+  // fuzz/smoke.sh found it (tests/data/fuzz/regress_off_polygon_size_2e19.off.00): the size check computed
+  // n * 2, a signed overflow for n = 8 446 744 073 709 551 615.
+  const fs::path p = fs::temp_directory_path() / ("flowfold_off_huge_" + std::to_string(getpid()) + ".off");
+  std::ofstream(p) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n8446744073709551615 0 1 2\n";
+  try {
+    load_mesh(p.string());
+    FAIL("loaded");
+  } catch (const InputError& e) {
+    CHECK(e.file() == p.string());
+    CHECK(std::string(e.what()).find("claims 8446744073709551615 corners") != std::string::npos);
+  }
+  fs::remove(p);
+}
