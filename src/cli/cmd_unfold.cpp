@@ -158,6 +158,13 @@ std::string seams_part(const Mesh& mesh, const UnfoldOutcome& r, double mm_per_u
   return out;
 }
 
+// "printed 1.8 x larger than one page holds": what enlarge_to_min_edge did, for the summary and the title block.
+std::string enlarged_text(double enlarged) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "printed %.1f x larger than one page holds", enlarged);
+  return buf;
+}
+
 // The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
 // they were made, the worst distance, time, the files written.
 void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r, const FaceBudgetReport& budget,
@@ -204,9 +211,8 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
     std::snprintf(buf, sizeof buf, "median printed edge %.1f mm", printed);
     parts.push_back(buf);
     if (enlarged > 0) {
-      std::snprintf(buf, sizeof buf, "printed %.1f x larger than one page holds to reach --min-edge %.0f mm", enlarged,
-                    min_edge);
-      parts.push_back(buf);
+      std::snprintf(buf, sizeof buf, " to reach --min-edge %.0f mm", min_edge);
+      parts.push_back(enlarged_text(enlarged) + buf);
     }
     if (budget.decimated && printed < 0.99 * min_edge) {
       std::snprintf(buf, sizeof buf, "below --min-edge %.0f mm even decimated (%s): give a larger size", min_edge,
@@ -247,10 +253,9 @@ std::vector<std::string> round_notes(const Run& run, double min_edge) {
                     (run.budget.suggestion.empty() || run.enlarged > 0 ? "" : "; more detail: " + run.budget.suggestion) +
                     ", --faces all keeps every face");
   if (run.enlarged > 0) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "printed %.1f x larger than one page holds, for edges of %.0f mm", run.enlarged,
-                  min_edge);
-    notes.push_back(buf);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, ", for edges of %.0f mm", min_edge);
+    notes.push_back(enlarged_text(run.enlarged) + buf);
   }
   return notes;
 }
