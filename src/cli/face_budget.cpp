@@ -164,7 +164,6 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   report = FaceBudgetReport{};
   report.from = report.to = mesh.num_faces();
   if (o.faces == "all") return mesh;
-  const auto t0 = std::chrono::steady_clock::now();
   const double scale = known_scale > 0 ? known_scale : expected_scale(mesh, layout);
   report.expected_scale = scale;
   int target = 0;
@@ -180,8 +179,8 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
     target = std::max(4, static_cast<int>(mesh.num_faces() * std::pow(printed / (kAim * o.min_edge), 2)));
   }
   if (target >= mesh.num_faces()) return mesh;
-  const bool prepared_here = !shared.ready;
   const Mesh& source = prepared_source(mesh, o, target, shared);
+  const auto round_start = std::chrono::steady_clock::now();  // the shared work is counted once, below
   report.cleanup = shared.cleanup;
   double angle = shared.feature_angle;  // each round from the angle the shared decimation served with
   Mesh out = decimated(source, target, angle);
@@ -196,7 +195,7 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   report.floored = o.faces == "auto" && out.num_faces() > 1.05 * target;
   report.decimated = out.num_faces() < mesh.num_faces();
   report.to = out.num_faces();
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() + (prepared_here ? 0.0 : shared.seconds);
+  report.seconds = shared.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - round_start).count();
   if (report.decimated && scale > 0) {
     // Twice the size keeps about four times the faces (edges scale with the size).
     const double factor = std::min(2.0, std::sqrt(double(mesh.num_faces()) / report.to));
