@@ -3,7 +3,7 @@
 // triangle on the way (smallest quality and area ratio against the input, largest quasi-conformal distortion)
 // and why it stopped. Seconds are the median of --runs runs (setup included). AEF, which keeps the shape,
 // reports its largest vertex displacement relative to the diagonal instead of reaching the sphere.
-// Usage: bench_flow [--quick] [--trace] [--flow NAME] [--shape blob|cactus|bumpy] [--faces N] [--steps BUDGET] [--runs N] [--tolerance T]
+// Usage: bench_flow [--quick] [--trace] [--flow NAME] [--shape blob|cactus|bumpy] [--faces N] [--steps BUDGET] [--runs N] [--tolerance T] [--aef-budget B]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -46,13 +46,13 @@ struct Run {
   ScheduleResult result;
 };
 
-Run run_once(FlowKind kind, const Mesh& mesh, const ScheduleOptions& base) {
+Run run_once(FlowKind kind, const Mesh& mesh, const ScheduleOptions& base, const FlowOptions& flow_options) {
   Run run;
   std::vector<double> at;  // seconds at each recorded step
   ScheduleOptions options = base;
   const auto t0 = std::chrono::steady_clock::now();
   options.progress = [&](const std::string&, double, const std::string&) { at.push_back(seconds_since(t0)); };
-  auto flow = make_flow(kind, mesh);
+  auto flow = make_flow(kind, mesh, flow_options);
   run.result = run_schedule(*flow, mesh.positions, mesh.faces, options);
   run.seconds = seconds_since(t0);
   const FlowHistory& h = run.result.history;
@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
   int runs = 3;
   bool trace = false;
   ScheduleOptions options;
+  FlowOptions flow_options;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) sizes = {2000};
     if (!std::strcmp(argv[i], "--trace")) trace = true;
@@ -89,9 +90,11 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) options.max_steps = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     if (!std::strcmp(argv[i], "--tolerance") && i + 1 < argc) options.energy_tolerance = std::atof(argv[++i]);
+    // AEF's displacement budget as a fraction of the diagonal (0: unbounded, the flow before the budget).
+    if (!std::strcmp(argv[i], "--aef-budget") && i + 1 < argc) flow_options.aef_displacement_budget = std::atof(argv[++i]);
   }
   std::printf("%-6s %-7s %6s %6s %9s %9s %8s %10s %10s %8s %9s %s\n", "flow", "shape", "faces", "steps", "to_sphere",
-              "sphere_s", "total_s", "sphericity", "min_qual", "min_area", "qc_max", "stop [aef: surface deviation]");
+              "sphere_s", "total_s", "sphericity", "min_qual", "min_area", "qc_max", "stop [aef: surface deviation, energy left]");
   for (const std::string& shape : shapes) {
     for (int target : sizes) {
       const Mesh mesh = make_shape(shape, target);
@@ -100,7 +103,7 @@ int main(int argc, char** argv) {
         std::vector<double> total, to_sphere;
         Run last;
         for (int r = 0; r < runs; ++r) {
-          last = run_once(kind, mesh, options);
+          last = run_once(kind, mesh, options, flow_options);
           total.push_back(last.seconds);
           to_sphere.push_back(last.seconds_to_sphere);
         }
@@ -132,8 +135,9 @@ int main(int argc, char** argv) {
         if (kind == FlowKind::kAef) {
           const double d = hausdorff_distance(mesh.positions, mesh.faces, h.positions.back(), mesh.faces) /
                            bounding_box(mesh.positions).diagonal();
-          char buf[32];
-          std::snprintf(buf, sizeof buf, " %.4f", d);
+          // How far the angles evened out: the angle energy left, over the input's.
+          char buf[64];
+          std::snprintf(buf, sizeof buf, " %.4f energy %.3f", d, h.energy.back() / h.energy.front());
           deviation = buf;
         }
         std::printf("%-6s %-7s %6d %6d %9d %9.3f %8.3f %10.4f %10.2e %8.1e %9.3g %s%s\n", flow_name(kind), shape.c_str(),

@@ -1,7 +1,10 @@
 // Angle-equalizing flow on a surface (Zhou & Shimada 2000, extended to 3D in paper §4.1). For every interior
 // vertex c and neighbour p, the edge p→c is rotated about the axis through p along c's normal until it bisects
 // the two angles at p beside it, scaled by t; c moves to the mean of these candidates. Rotating about c's own
-// normal moves c in its tangent plane, so the shape is kept while the triangles' angles even out.
+// normal moves c in its tangent plane, so the shape is kept while the triangles' angles even out. A vertex
+// stays within a displacement budget of its input position (FlowOptions::aef_displacement_budget): on a
+// stretched mesh the angles even out only by sliding vertices far along the stretch, and across a concave crease
+// a slid vertex cuts a chord; the budget bounds both, and equalising stops where a vertex reaches it.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -19,9 +22,12 @@ double signed_angle(const Vec3& from, const Vec3& to, const Vec3& axis) {
 
 class AefFlow final : public Flow {
  public:
-  explicit AefFlow(const Mesh& mesh)
+  AefFlow(const Mesh& mesh, const FlowOptions& options)
       : faces_(mesh.faces), topo_(build_topology(mesh.num_vertices(), mesh.faces)),
-        vertex_faces_(static_cast<std::size_t>(mesh.num_vertices())) {
+        vertex_faces_(static_cast<std::size_t>(mesh.num_vertices())), input_(mesh.positions),
+        budget_(options.aef_displacement_budget > 0.0
+                    ? options.aef_displacement_budget * bounding_box(mesh.positions).diagonal()
+                    : 0.0) {
     boundary_ = boundary_vertices(mesh.num_vertices(), faces_);
     for (std::size_t f = 0; f < faces_.size(); ++f) {
       for (int v : faces_[f]) vertex_faces_[v].push_back(static_cast<int>(f));
@@ -64,7 +70,7 @@ class AefFlow final : public Flow {
     }
     std::vector<Vec3> next = positions;
     for (std::size_t v = 0; v < positions.size(); ++v) {
-      if (count[v] > 0 && normal[v].norm() > 0.0) next[v] = sum[v] / count[v];
+      if (count[v] > 0 && normal[v].norm() > 0.0) next[v] = keep_in_budget(v, sum[v] / count[v]);
     }
     keep_rings_valid(positions, next);
     // The whole step is shortened while it raises the energy (near the bisection rule's fixed point, which is not
@@ -79,6 +85,15 @@ class AefFlow final : public Flow {
   }
 
  private:
+  // The candidate pulled back onto the ball of radius budget_ about the vertex's input position. The ball is
+  // convex and the current position is inside it, so the halvings below (points between the two) stay inside.
+  Vec3 keep_in_budget(std::size_t v, const Vec3& candidate) const {
+    const Vec3 offset = candidate - input_[v];
+    const double length = offset.norm();
+    if (budget_ <= 0.0 || length <= budget_) return candidate;
+    return input_[v] + offset * (budget_ / length);
+  }
+
   // Angle equalising is a smoothing of the triangles, so a vertex move that worsens its worst incident triangle
   // or turns one over is not the flow's intent: Zhou & Shimada's candidate mean can fall outside a non-convex
   // ring (the cactus's stretched arms) and fold it. Such moves are halved, then taken back, the acceptance rule
@@ -151,10 +166,14 @@ class AefFlow final : public Flow {
   Topology topo_;
   std::vector<std::vector<int>> vertex_faces_;  // #V: the faces around each vertex
   std::vector<bool> boundary_;
+  std::vector<Vec3> input_;  // #V: the input positions the budget is measured from
+  double budget_;            // model units; 0: no bound
 };
 
 }  // namespace
 
-std::unique_ptr<Flow> make_aef(const Mesh& mesh, const FlowOptions&) { return std::make_unique<AefFlow>(mesh); }
+std::unique_ptr<Flow> make_aef(const Mesh& mesh, const FlowOptions& options) {
+  return std::make_unique<AefFlow>(mesh, options);
+}
 
 }  // namespace flowfold::flow_detail

@@ -8,7 +8,8 @@
 //   iif       V_{n+1} = V_n − L_n⁻¹ (t M_n N_n), L_n of the current shape                          (iif.cpp)
 //   enaf      edge normal alignment by slerp, positions by an ARAP global solve                   (enaf.cpp)
 //   aef       angle equalizing: edges turned about the vertex normal, per-vertex means, a move kept
-//             only if its ring neither folds nor loses quality and the energy falls               (aef.cpp)
+//             only if its ring neither folds nor loses quality and the energy falls, every vertex
+//             within a displacement budget of its input position                                  (aef.cpp)
 //
 // Scale: the rounding flows (CCF*, cMCF, IIF) solve their equations on a copy centred at the origin and scaled
 // to unit area (IIF, whose step is not scale-free: to area 4π, a unit sphere's), then map the result back so
@@ -40,6 +41,12 @@ struct FlowOptions {
   double ccf_sigma = 0.0;
   /// CCF inverse power iterations for the smallest eigenvector of the Dirac-type operator.
   int ccf_power_iterations = 12;
+  /// AEF keeps the shape (seed paper §4.1: it "aims to preserve the appearance of the mesh, while only changing
+  /// the quality of its triangles"): no vertex ends farther than this fraction of the input's bounding-box
+  /// diagonal from its input position. Every point of the flowed surface is then within it of the input surface
+  /// (a point of a triangle is the same convex combination of corners that each moved at most that far). ≤ 0: no
+  /// bound. Without it the 2 000-face blob's vertices slid 2.7 % and the cactus's surface moved 1.85 %.
+  double aef_displacement_budget = 0.008;
 };
 
 /// A surface flow. Not thread-safe (it may cache a factorisation between steps).

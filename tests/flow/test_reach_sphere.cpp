@@ -163,11 +163,12 @@ TEST_CASE("cMCF on a capsule cactus: the arms drawn in to a near-sphere, no tria
   CHECK(h.energy.back() < 1.05 * 4.0 * std::numbers::pi);
 }
 
-TEST_CASE("AEF evens the angles of a bumpy sphere, a blob and a cactus without a fold, the surface kept") {
+TEST_CASE("AEF evens the angles of a bumpy sphere, a blob and a cactus without a fold, the shape kept") {
   // Zhou & Shimada's candidate mean can fall outside a non-convex ring: on the cactus's stretched arms step 7
   // turned triangles over. A move that lowers the worst quality of its ring is now taken back, and a step that
   // would raise the energy is halved (the bisection rule overshoots near its fixed point: on the bumpy sphere
-  // the energy rose again after step 12 and the vertices kept sliding).
+  // the energy rose again after step 12 and the vertices kept sliding). Issue 22: AEF keeps the shape, no vertex
+  // displaced by 1 % of the diagonal; the seed paper: it "aims to preserve the appearance of the mesh".
   const std::vector<std::pair<std::string, Mesh>> shapes = genus0_shapes();
   for (const auto& [name, m] : shapes) {
     const Outcome o = flow_to_sphere(FlowKind::kAef, m);
@@ -179,24 +180,42 @@ TEST_CASE("AEF evens the angles of a bumpy sphere, a blob and a cactus without a
     CHECK(o.inverted == 0);
     // The energy, Σ over corners (θ − 60°)², falls at every step; the worst triangle never gets worse.
     for (int n = 0; n < h.steps(); ++n) CHECK(h.energy[n + 1] <= h.energy[n] * (1.0 + 1e-12));
-    CHECK(h.energy.back() < 0.95 * h.energy.front());
+    CHECK(h.energy.back() < 0.95 * h.energy.front());  // at 2 000 faces (bench_flow) 0.64, 0.83, 0.92 of the input's
     auto worst_quality = [&](const std::vector<Vec3>& x) {
       double q = 1.0;
       for (const Triangle& t : m.faces) q = std::min(q, triangle_quality(x[t[0]], x[t[1]], x[t[2]]));
       return q;
     };
     CHECK(worst_quality(h.positions.back()) >= worst_quality(m.positions));
-    CHECK(o.min_quality_ratio > 0.4);  // measured 0.99, 0.95, 0.55
-    // The vertices slide along the surface (measured 0.39 %, 3.5 %, 6.8 % of the diagonal: a stretched mesh's
-    // angles even out only when its vertices move along the stretch); the surface itself moves far less
-    // (measured 0.04 %, 0.33 %, 2.3 %: the cactus's creases are cut where vertices leave them).
+    CHECK(o.min_quality_ratio > 0.4);
+    // Every vertex stays within the displacement budget (0.8 % of the diagonal) at every step, and so does the
+    // surface (Hausdorff input -> result, same placement). Without the budget the blob's and the cactus's
+    // vertices slid 3.5 % and 6.8 % and the cactus's surface moved 2.3 % (its creases cut by chords).
     const double diagonal = bounding_box(m.positions).diagonal();
+    for (int n = 1; n <= h.steps(); ++n) CHECK(relative_displacement(m.positions, h.positions[n]) < 0.008 + 1e-9);
     const double surface = test::hausdorff(m.positions, h.positions.back(), m.faces) / diagonal;
     const double slide = relative_displacement(m.positions, h.positions.back());
     CAPTURE(surface);
     CAPTURE(slide);
-    CHECK(surface < (name == "cactus" ? 0.03 : 0.01));
+    CHECK(slide < 0.01);
+    CHECK(surface < 0.01);
     CHECK(surface < slide);
-    if (name == "bumpy") CHECK(slide < 0.01);
   }
+}
+
+TEST_CASE("AEF's displacement budget is what holds the vertices: without it they slide farther and the angles even out more") {
+  const Mesh m = make_bumpy_blob(1280);
+  FlowOptions unbounded;
+  unbounded.aef_displacement_budget = 0.0;
+  auto free_flow = make_flow(FlowKind::kAef, m, unbounded);
+  auto kept_flow = make_flow(FlowKind::kAef, m);
+  const ScheduleResult free_run = run_schedule(*free_flow, m.positions, m.faces);
+  const ScheduleResult kept_run = run_schedule(*kept_flow, m.positions, m.faces);
+  const double free_slide = relative_displacement(m.positions, free_run.history.positions.back());
+  const double kept_slide = relative_displacement(m.positions, kept_run.history.positions.back());
+  CAPTURE(free_slide);
+  CAPTURE(kept_slide);
+  CHECK(free_slide > 0.01);
+  CHECK(kept_slide < 0.008 + 1e-9);
+  CHECK(free_run.history.energy.back() < kept_run.history.energy.back());
 }
