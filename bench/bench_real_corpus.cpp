@@ -7,12 +7,15 @@
 // --max-faces (a "decimated copy", so the bench does not decimate a 100 000-face scan at every resolution).
 // OUT/prepared.csv lists every file with what was done and why. Deterministic: same SOURCE, same OUT.
 // Usage: bench_real_corpus SOURCE OUT [--min-faces 100] [--max-faces 20000] [--no-cleanup] [--fill-holes EDGES]
-//                          [--parts]
+//                          [--parts] [--any-genus]
 //   --fill-holes EDGES: the cleanup also closes boundary loops of up to EDGES edges whatever their size (a scan's
 //   open base); without it only pinholes (mesh/scan_cleanup.h's defaults).
 //   --parts: a model of several pieces (a spider's legs, an engine's parts) gives each of its pieces that passes
 //   the filter on its own as a model of the corpus (OUT/<name>_partK.obj, K in face order of the piece's first
 //   face), where it would otherwise be left out as "N components".
+//   --any-genus: also keep closed models (and pieces) of genus > 0, noted "genus G", for `flowfold bench
+//   --any-genus` (the Stanford dragon res3 is genus 1 once its holes are closed; Tabu unfolds it, cMCF and IIF
+//   need genus 0).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -73,12 +76,21 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+// "genus 1 (--any-genus: ...)" for a kept surface of genus > 0, else empty.
+std::string genus_note(Mesh m) {  // a copy: validate_mesh applies its safe repairs
+  const MeshReport r = validate_mesh(m);
+  const int genus = r.components.empty() ? 0 : r.components[0].genus;
+  if (genus == 0) return {};
+  return "genus " + std::to_string(genus) + " (kept by --any-genus; cMCF and IIF need genus 0)";
+}
+
 struct Options {
   std::string source, out;
   int min_faces = 100, max_faces = 20000;
   bool cleanup = true;
   int fill_edges = 0;  ///< also close boundary loops of up to this many edges, of any perimeter (0: pinholes only)
   bool parts = false;  ///< each piece of a several-piece model that passes the filter becomes a model
+  bool any_genus = false;  ///< keep closed models of genus > 0 too (bench --any-genus)
 };
 
 // The pieces (face components) of `mesh`, each as a mesh of its own, in the order of their first face.
@@ -103,6 +115,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--max-faces" && i + 1 < argc) o.max_faces = std::atoi(argv[++i]);
     else if (a == "--no-cleanup") o.cleanup = false;
     else if (a == "--parts") o.parts = true;
+    else if (a == "--any-genus") o.any_genus = true;
     else if (a == "--fill-holes" && i + 1 < argc) o.fill_edges = std::atoi(argv[++i]);
     else if (!a.empty() && a[0] != '-') positional.push_back(a);
     else {
@@ -111,7 +124,7 @@ Options parse(int argc, char** argv) {
     }
   }
   if (positional.size() != 2 || o.min_faces < 4 || o.max_faces < o.min_faces) {
-    std::fprintf(stderr, "usage: bench_real_corpus SOURCE OUT [--min-faces N] [--max-faces N] [--no-cleanup] [--fill-holes EDGES] [--parts]\n");
+    std::fprintf(stderr, "usage: bench_real_corpus SOURCE OUT [--min-faces N] [--max-faces N] [--no-cleanup] [--fill-holes EDGES] [--parts] [--any-genus]\n");
     std::exit(2);
   }
   o.source = positional[0];
@@ -144,7 +157,7 @@ int main(int argc, char** argv) {
       Mesh mesh = load_mesh((fs::path(o.source) / rel).string());
       MeshReport report = validate_mesh(mesh);
       faces = mesh.num_faces();
-      std::string why = bench::corpus_rejection(report);
+      std::string why = bench::corpus_rejection(report, o.any_genus);
       if (!why.empty() && o.cleanup && report.unfoldable()) {
         ScanCleanupReport cleaned;
         ScanCleanupOptions co;
@@ -155,7 +168,7 @@ int main(int argc, char** argv) {
         Mesh clean = clean_scan(mesh, co, cleaned);
         if (cleaned.changed()) {
           MeshReport again = validate_mesh(clean);
-          const std::string after = bench::corpus_rejection(again);
+          const std::string after = bench::corpus_rejection(again, o.any_genus);
           note = "cleaned: " + cleaned.summary();
           if (after.empty()) {
             mesh = std::move(clean);
@@ -171,7 +184,7 @@ int main(int argc, char** argv) {
         int part = 0, taken = 0;
         for (Mesh& piece : pieces_of(mesh)) {
           ++part;
-          const std::string piece_why = bench::corpus_rejection(validate_mesh(piece));
+          const std::string piece_why = bench::corpus_rejection(validate_mesh(piece), o.any_genus);
           if (!piece_why.empty() || piece.num_faces() < o.min_faces) continue;
           const std::string key = surface_key(piece);
           if (kept.count(key)) continue;
@@ -183,6 +196,7 @@ int main(int argc, char** argv) {
           write_obj((fs::path(o.out) / piece_out).string(), piece,
                     "part " + std::to_string(part) + " of " + rel + " by bench_real_corpus --parts");
           output += (output.empty() ? "" : " ") + piece_out;
+          if (const std::string g = genus_note(piece); !g.empty()) why += "; part " + std::to_string(part) + ": " + g;
           out_faces += piece.num_faces();
           ++taken;
           ++written;
@@ -190,7 +204,7 @@ int main(int argc, char** argv) {
         if (taken > 0) {
           status = "parts";
           why += "; " + std::to_string(taken) + " of " + std::to_string(part) +
-                 " pieces kept (closed, genus 0, at least " + std::to_string(o.min_faces) + " faces)";
+                 " pieces kept (closed, " + (o.any_genus ? "any genus" : "genus 0") + ", at least " + std::to_string(o.min_faces) + " faces)";
         }
       }
       const std::string key = why.empty() ? surface_key(mesh) : std::string();
@@ -211,6 +225,7 @@ int main(int argc, char** argv) {
           mesh = decimate_mesh(mesh, {o.max_faces});
           note += std::string(note.empty() ? "" : "; ") + "decimated once to " + std::to_string(o.max_faces);
         }
+        if (const std::string g = genus_note(mesh); !g.empty()) note += std::string(note.empty() ? "" : "; ") + g;
         output = output_name(rel);
         fs::create_directories((fs::path(o.out) / output).parent_path(), ec);
         write_obj((fs::path(o.out) / output).string(), mesh, "from " + rel + " by bench_real_corpus");

@@ -40,6 +40,7 @@ ordered_json manifest(const BenchOptions& o, const std::string& corpus_dir, long
   j["seeds"] = o.seeds;
   j["time_limit"] = o.time_limit;
   j["iterations"] = o.iterations;
+  if (o.any_genus) j["any_genus"] = true;  // absent otherwise: older results folders still resume
   j["shard"] = std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count);
   j["runs_total"] = runs_total;
   return j;
@@ -176,7 +177,7 @@ void prepare(Prepared& p, const CorpusModel& model, int resolution) {
 BenchSummary run_bench(const std::string& corpus_dir, const BenchOptions& o) {
   validate_options(o);
   BenchSummary summary;
-  const CorpusScan scan = scan_corpus(corpus_dir, o.progress, o.jobs);  // first: a bad corpus leaves no folder
+  const CorpusScan scan = scan_corpus(corpus_dir, o.progress, o.jobs, o.any_genus);  // first: a bad corpus leaves no folder
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir, ec)) throw OutputError(o.out_dir, "cannot create the results folder");

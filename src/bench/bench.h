@@ -22,6 +22,9 @@ struct BenchOptions {
   /// hit, rows are reproducible to the byte except `seconds`.
   long iterations = 0;
   int jobs = 1;                 ///< runs at the same time (threads); each run is single-threaded
+  /// Also keep closed one-piece models of genus > 0 (the paper's filter keeps genus 0 only): Tabu runs on them,
+  /// cMCF and IIF fail with "needs genus 0". Recorded in bench.json only when set.
+  bool any_genus = false;
   Shard shard;                  ///< this process's slice of the run list
   bool resume = false;          ///< continue the results already in out_dir (same options required)
   std::string out_dir;          ///< results folder: results.jsonl, results.csv, corpus.csv, bench.json

@@ -32,17 +32,17 @@ std::string csv_field(const std::string& s) {
 
 }  // namespace
 
-std::string corpus_rejection(const MeshReport& r) {
+std::string corpus_rejection(const MeshReport& r, bool any_genus) {
   if (!r.unfoldable()) return r.problem();
   if (r.boundary_edges > 0)
     return "open: " + std::to_string(r.boundary_edges) + " boundary edges in " + std::to_string(r.boundary_loops) +
            " loops";
   if (r.components.size() != 1) return std::to_string(r.components.size()) + " components";
-  if (r.components[0].genus != 0) return "genus " + std::to_string(r.components[0].genus);
+  if (r.components[0].genus != 0 && !any_genus) return "genus " + std::to_string(r.components[0].genus);
   return {};
 }
 
-CorpusScan scan_corpus(const std::string& dir, const ProgressCallback& progress, int jobs) {
+CorpusScan scan_corpus(const std::string& dir, const ProgressCallback& progress, int jobs, bool any_genus) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir, "not a folder");
   std::vector<std::pair<std::string, std::string>> files;  // name, path
@@ -67,7 +67,7 @@ CorpusScan scan_corpus(const std::string& dir, const ProgressCallback& progress,
       try {
         Mesh mesh = load_mesh(files[i].second);
         const MeshReport report = validate_mesh(mesh);
-        v.reason = corpus_rejection(report);
+        v.reason = corpus_rejection(report, any_genus);
         v.faces = mesh.num_faces();
       } catch (const Error& e) {
         v.reason = e.what();

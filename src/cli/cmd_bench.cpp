@@ -21,6 +21,7 @@ struct BenchArgs {
   int jobs = 1, seeds = 1;
   std::uint64_t seed = 1;
   bool resume = false;
+  bool any_genus = false;
   std::vector<std::string> merge_inputs;
   std::string merge_out, report_in, report_out;
 };
@@ -66,6 +67,8 @@ std::function<int()> setup_bench(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--seeds", a->seeds, "Seeds per model, resolution and method (seed, seed+1, ...)")->capture_default_str();
   cmd->add_option("-j,--jobs", a->jobs, "Runs at the same time (each single-threaded)")->capture_default_str();
   cmd->add_option("--shard", a->shard, "Run only slice I of N of the run list (0-based, e.g. 3/16)")->capture_default_str();
+  cmd->add_flag("--any-genus", a->any_genus,
+               "Also keep closed one-piece models of genus > 0 (Tabu runs; cMCF and IIF need genus 0)");
   cmd->add_flag("--resume", a->resume, "Continue the results already in the folder, skipping finished runs");
 
   CLI::App* merge = cmd->add_subcommand("merge", "Join the results folders of shards");
@@ -101,6 +104,7 @@ std::function<int()> setup_bench(CLI::App& app, const GlobalOptions& global) {
     o.jobs = a->jobs;
     o.shard = bench::parse_shard(a->shard);
     o.resume = a->resume;
+    o.any_genus = a->any_genus;
     o.out_dir = a->out;
     const bool tty = isatty(STDERR_FILENO);
     if (!global.quiet && tty) {

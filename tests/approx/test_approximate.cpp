@@ -4,8 +4,10 @@
 
 #include "approx/approximate.h"
 #include "mesh/generators.h"
+#include "mesh/generators_shapes.h"
 #include "mesh/topology.h"
 #include "net_asserts.h"
+#include "unfold/hard_meshes.h"
 #include "unfold/tabu.h"
 
 using namespace flowfold;
@@ -97,4 +99,44 @@ TEST_CASE("the pipeline is deterministic with iteration budgets") {
       CHECK(a.net.corners[f][k].x() == b.net.corners[f][k].x());
       CHECK(a.net.corners[f][k].y() == b.net.corners[f][k].y());
     }
+}
+
+TEST_CASE("every flow on the spiked tetrahedron and hard generated meshes: the nets found verify, Hausdorff no worse") {
+  // Issue 22: the flows' fixes must not cost the pipeline. The reference is bench_approx_flows (3 000 Tabu
+  // iterations per step, no clock) at commit 00c9721: the Hausdorff distance of each net found (0: exact),
+  // -1 where that flow found none. A net found now must verify and be at least as close.
+  const std::vector<std::pair<std::string, Mesh>> meshes{
+      {"spiked_tetrahedron", make_spiked_tetrahedron(2.0)},
+      {"spiky_sphere", make_spiky_sphere(2, 0.5, 2.0, 7)},
+      {"bumpy_sphere", make_bumpy_sphere(2, 0.3, 3.0)},
+      {"capsule_cactus", make_capsule_cactus(6)},
+  };
+  auto reference = [](const std::string& mesh, FlowKind kind) {
+    if (mesh != "spiked_tetrahedron") return 0.0;  // every flow exact on the three generated meshes
+    if (kind == FlowKind::kCmcf) return 0.18927;
+    if (kind == FlowKind::kEnaf) return 0.17577;
+    return -1.0;  // the CCFs, IIF and AEF find none on it (the paper's §5.4 limitation of coarse spikes)
+  };
+  int found = 0;
+  for (const auto& [name, mesh] : meshes) {
+    const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+    for (FlowKind kind : all_flows()) {
+      CAPTURE(name);
+      CAPTURE(std::string(flow_name(kind)));
+      ApproximateOptions options;
+      options.flow = kind;
+      options.time_limit = 0;
+      options.step_max_iterations = 3000;
+      const ApproximateResult r = unfold_by_approximation(mesh, topo, options);
+      const double before = reference(name, kind);
+      if (before < 0.0) continue;  // none before: any outcome is no worse
+      REQUIRE(r.found);
+      ++found;
+      CHECK(r.net.pieces.size() == 1);
+      check_is_net_of_its_shape(mesh, topo, r.net);
+      CHECK(r.hausdorff <= before + 1e-5);
+      if (before == 0.0) CHECK_FALSE(r.approximated);
+    }
+  }
+  CHECK(found == 2 + 3 * 7);
 }

@@ -75,6 +75,33 @@ TEST_CASE("corpus filter keeps closed genus-0 single components and names the re
   for (std::size_t i = 0; i < scan.rejected.size(); ++i) CHECK(parallel.rejected[i].reason == scan.rejected[i].reason);
 }
 
+TEST_CASE("--any-genus keeps the closed torus the paper's filter leaves out; Tabu unfolds it, cMCF names why not") {
+  const std::string corpus = tiny_corpus();
+  const CorpusScan scan = scan_corpus(corpus, {}, 1, true);
+  std::set<std::string> kept;
+  for (const CorpusModel& m : scan.accepted) kept.insert(m.name);
+  CHECK(kept.count("torus.obj") == 1);
+  CHECK(kept.count("sphere.obj") == 1);
+  CHECK(scan.accepted.size() == scan_corpus(corpus).accepted.size() + 1);
+  BenchOptions o = tiny_options(fresh_dir("any-genus"));
+  o.resolutions = {100};
+  o.any_genus = true;
+  run_bench(corpus, o);
+  int torus_rows = 0;
+  for (const BenchRow& r : read_results(o.out_dir).rows) {
+    if (r.model != "torus.obj") continue;
+    ++torus_rows;
+    CAPTURE(r.method);
+    CAPTURE(r.reason);
+    if (r.method == "tabu") CHECK(r.outcome == Outcome::kNet);
+    if (r.method == "cmcf") {
+      CHECK(r.outcome == Outcome::kFailed);
+      CHECK(r.reason.find("genus") != std::string::npos);
+    }
+  }
+  CHECK(torus_rows == 2);
+}
+
 TEST_CASE("every run is recorded once, with metrics only from checked nets") {
   const auto& rows = reference_rows();
   REQUIRE(rows.size() == 2 * 2 * 2);  // models x resolutions x methods
