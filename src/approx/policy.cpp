@@ -9,7 +9,7 @@
 #include "approx/hausdorff.h"
 #include "approx/sub_mesh.h"
 #include "core/error.h"
-#include "unfold/segment.h"
+#include "unfold/compact_segment.h"
 #include "unfold/tabu.h"
 
 namespace flowfold {
@@ -101,6 +101,22 @@ bool best_approximation(const Mesh& mesh, const Topology& topo, const UnfoldPoli
   return have_best;
 }
 
+// A piece Tabu left overlapping, cut into few compact overlap-free pieces (unfold/compact_segment.h) within
+// `budget` seconds (at least Tabu's own budget), as a net of the piece's sub-mesh.
+Net segment_piece(const SubMesh& sub, const Topology& sub_topo, const Net& tabu_net, const UnfoldPolicyOptions& options,
+                  double budget, const std::string& label, std::vector<std::string>& notes) {
+  CompactSegmentOptions segment;
+  segment.tabu = options.tabu;
+  segment.time_limit = options.tabu.time_limit > 0.0 ? std::max(budget, options.tabu.time_limit) : 0.0;
+  if (options.progress) options.progress("segmentation", -1.0, std::to_string(sub.mesh.num_faces()) + " faces");
+  CompactSegmentResult r = segment_compact(sub.mesh, sub_topo, restrict_net(tabu_net, sub), segment);
+  notes.push_back(label + "segmented into " + std::to_string(r.net.pieces.size()) + " pieces" +
+                  (r.fallback ? " (greedily: out of time)"
+                              : " (" + std::to_string(r.regions) + " regions, " + std::to_string(r.splits) +
+                                    " halved, " + std::to_string(r.merges) + " merged)"));
+  return std::move(r.net);
+}
+
 // Each piece Tabu left with overlaps goes through the approximation routes on its own (a flow that needs a
 // closed surface can run on a closed piece even when the model has open parts, and the solved pieces keep
 // their exact nets); a piece no route unfolds is segmented. The approximation budget is shared out evenly
@@ -142,9 +158,9 @@ UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, c
                        best_approximation(sub.mesh, sub_topo, piece_options, budget, best, piece_notes, out.iterations);
     for (const std::string& note : piece_notes) notes.push_back(label + note);
     if (!found) {
-      const Net pieces = segment_net(sub.mesh, sub_topo, restrict_net(tabu_net, sub));
+      const double left = timed ? (options.approx_time_limit - seconds_since(t0)) / double(failing.size() - k) : 0.0;
+      const Net pieces = segment_piece(sub, sub_topo, tabu_net, options, left, label, notes);
       merge_piece_net(out.net, piece, sub, pieces);
-      notes.push_back(label + "segmented into " + std::to_string(pieces.pieces.size()) + " pieces");
       segmented = true;
       tally[piece].route = "segmentation";
       tally[piece].segments = static_cast<int>(pieces.pieces.size());
@@ -259,20 +275,30 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
   out.notes.push_back("tabu: " + std::to_string(out.net.overlaps) + " overlaps left after " +
                       std::to_string(out.iterations) + " iterations");
   const Net tabu_net = out.net;
-  if (options.exact) {  // segmentation: always buildable
-    out.net = segment_net(mesh, topo, tabu_net);
-    out.net.face_region = tabu_net.face_region;
-    out.net.flat_length_error = tabu_net.flat_length_error;
+  if (options.exact) {  // segmentation: always buildable; the approximation budget is the segmentation's
+    const auto t_segment = Clock::now();
+    if (out.net.positions.empty()) out.net.positions = mesh.positions;
+    int failing = 0;
+    for (const PieceOutcome& p : out.pieces) failing += !p.overlap_free;
+    int done = 0;
+    for (std::size_t k = 0; k < tabu_net.pieces.size(); ++k) {
+      if (out.pieces[k].overlap_free) continue;
+      const double left = options.approx_time_limit > 0.0
+                              ? (options.approx_time_limit - seconds_since(t_segment)) / double(failing - done++)
+                              : 0.0;
+      const std::string label = tabu_net.pieces.size() > 1 ? "piece " + std::to_string(k + 1) + " (" +
+                                                                 std::to_string(tabu_net.pieces[k].faces.size()) +
+                                                                 " faces): "
+                                                           : "";
+      const SubMesh sub = extract_faces(mesh, tabu_net.pieces[k].faces);
+      const Topology sub_topo = build_topology(sub.mesh.num_vertices(), sub.mesh.faces);
+      const Net pieces = segment_piece(sub, sub_topo, tabu_net, options, left, label, out.notes);
+      merge_piece_net(out.net, static_cast<int>(k), sub, pieces);
+      out.pieces[k] = {out.pieces[k].faces, "segmentation", true, false, 0.0, static_cast<int>(pieces.pieces.size())};
+    }
+    out.net.overlaps = 0;
+    out.net.method = "segmentation";
     out.overlap_free = true;
-    std::vector<int> piece_of(mesh.num_faces(), -1);  // Tabu's piece of each face
-    for (std::size_t k = 0; k < tabu_net.pieces.size(); ++k)
-      for (int f : tabu_net.pieces[k].faces) piece_of[f] = static_cast<int>(k);
-    for (PieceOutcome& p : out.pieces)
-      if (!p.overlap_free) p = {p.faces, "segmentation", true, false, 0.0, 0};
-    for (const auto& piece : out.net.pieces)  // an overlap-free piece stays whole; count what the others became
-      if (!piece.faces.empty() && out.pieces[piece_of[piece.faces[0]]].route == "segmentation")
-        ++out.pieces[piece_of[piece.faces[0]]].segments;
-    out.notes.push_back("segmented into " + std::to_string(out.net.pieces.size()) + " pieces");
     out.seconds = seconds_since(t0);
     return out;
   }

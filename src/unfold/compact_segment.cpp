@@ -1,0 +1,97 @@
+#include "unfold/compact_segment.h"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+
+#include "unfold/face_set_unfold.h"
+#include "unfold/piece_merge.h"
+#include "unfold/segment.h"
+
+namespace flowfold {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A small region Tabu left overlapping, split greedily along Tabu's best tree (segment_net on that region alone).
+std::vector<NetPiece> greedy_pieces(const Mesh& mesh, const Topology& topo, const FaceSetNet& set, Net& out) {
+  Net region;  // the region's net at scale 1, as a net of the whole mesh whose pieces hold only the region
+  region.parent.assign(out.num_faces(), -1);
+  region.corners.assign(out.num_faces(), {});
+  for (std::size_t i = 0; i < set.faces.size(); ++i) {
+    region.parent[set.faces[i]] = set.parent[i];
+    region.corners[set.faces[i]] = set.corners[i];
+  }
+  region.pieces = set.pieces;
+  const Net split = segment_net(mesh, topo, region);
+  for (int f : set.faces) {
+    out.parent[f] = split.parent[f];
+    for (int k = 0; k < 3; ++k) out.corners[f][k] = out.scale * split.corners[f][k];
+  }
+  return split.pieces;
+}
+
+}  // namespace
+
+CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, const Net& net,
+                                     const CompactSegmentOptions& options) {
+  const auto t0 = Clock::now();
+  auto seconds_left = [&] { return options.time_limit - std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const bool timed = options.time_limit > 0.0;
+  CompactSegmentResult result;
+  Net& out = result.net;
+  out.positions = net.positions.empty() ? mesh.positions : net.positions;
+  out.parent.assign(mesh.num_faces(), -1);
+  out.corners = net.corners;
+  out.method = "segmentation";
+  out.approximated = net.approximated;
+  out.scale = net.scale;
+  out.face_region = net.face_region;
+  out.flat_length_error = net.flat_length_error;
+
+  std::vector<int> all;
+  for (const NetPiece& p : net.pieces) all.insert(all.end(), p.faces.begin(), p.faces.end());
+  const int count = std::max<int>(1, static_cast<int>((all.size() + options.region_faces / 2) / options.region_faces));
+  std::deque<std::vector<int>> todo;
+  for (auto& r : partition_regions(mesh, topo, all, count, options.partition)) todo.push_back(std::move(r));
+  result.regions = static_cast<int>(todo.size());
+
+  TabuOptions tabu = options.tabu;
+  tabu.progress = nullptr;
+  tabu.start_parent.clear();
+  tabu.flat = nullptr;
+  while (!todo.empty()) {
+    std::vector<int> region = std::move(todo.front());
+    todo.pop_front();
+    const int n = static_cast<int>(region.size());
+    // Out of its time (the merges keep a share), the last resort: the region's start tree split greedily (no Tabu iteration, no halving).
+    const bool late = timed && seconds_left() <= options.time_limit * options.merge_share;
+    result.fallback |= late;
+    tabu.max_iterations = late ? 1 : std::max<long>(1, static_cast<long>(options.region_iterations_per_face * n));
+    tabu.time_limit = timed ? std::max(1e-3, seconds_left()) : 0.0;
+    const FaceSetNet r = unfold_face_set(mesh, topo, region, tabu);
+    if (r.overlap_free) {
+      write_face_set(r, out);
+      out.pieces.insert(out.pieces.end(), r.pieces.begin(), r.pieces.end());
+    } else if (!late && n > options.min_split_faces && r.overlaps > options.max_greedy_overlaps) {
+      ++result.splits;
+      for (auto& half : partition_regions(mesh, topo, region, 2, options.partition)) todo.push_front(std::move(half));
+    } else {
+      ++result.greedy_regions;
+      const std::vector<NetPiece> pieces = greedy_pieces(mesh, topo, r, out);
+      out.pieces.insert(out.pieces.end(), pieces.begin(), pieces.end());
+    }
+  }
+
+  PieceMergeOptions merge;
+  merge.tabu = tabu;
+  merge.iterations_per_face = options.merge_iterations_per_face;
+  merge.max_faces = options.merge_max_faces;
+  merge.time_limit = timed ? std::max(1e-3, seconds_left()) : 0.0;
+  result.merges = merge_pieces(mesh, topo, out, merge).merges;
+  out.overlaps = 0;
+  return result;
+}
+
+}  // namespace flowfold

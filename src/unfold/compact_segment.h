@@ -1,0 +1,45 @@
+#pragma once
+// Segmentation into few compact pieces (issue 20 item 2), for a piece Tabu could not unfold in its budget: the
+// faces are cut into compact regions of about region_faces faces (unfold/region_partition.h), each region is
+// unfolded by Tabu on its own (a region Tabu cannot unfold is split along its best tree, or halved and retried when that overlaps much), then adjacent pieces are
+// merged where Tabu unfolds their union (unfold/piece_merge.h). Out of time, the regions left are split greedily
+// (unfold/segment.h) along their start trees, without Tabu.
+#include "mesh/mesh.h"
+#include "mesh/topology.h"
+#include "unfold/net.h"
+#include "unfold/region_partition.h"
+#include "unfold/tabu.h"
+
+namespace flowfold {
+
+struct CompactSegmentOptions {
+  TabuOptions tabu = fast_tabu_options();  ///< seed and moves; budgets are set per run below
+  int region_faces = 400;                 ///< target faces per region of the first partition
+  /// A region Tabu leaves with at most max_greedy_overlaps overlaps, or of at most min_split_faces faces, is split
+  /// greedily along Tabu's best tree of it (a few pieces, merged later where they can be); a worse one is halved.
+  int min_split_faces = 200;
+  int max_greedy_overlaps = 8;
+  double region_iterations_per_face = 4.0;
+  double merge_iterations_per_face = 10.0;
+  int merge_max_faces = 0;                 ///< unions above this are not tried (0: no limit)
+  double merge_share = 0.3;                ///< of time_limit kept for merging: regions stop using Tabu before
+  double time_limit = 30.0;                ///< seconds for everything (<= 0: none); merging stops when spent
+  RegionPartitionOptions partition;
+};
+
+struct CompactSegmentResult {
+  Net net;                 ///< overlap-free, method "segmentation"
+  int regions = 0;         ///< of the first partition
+  int splits = 0;          ///< regions halved because Tabu could not unfold them
+  int greedy_regions = 0;  ///< regions split greedily along Tabu's best tree
+  int merges = 0;          ///< pieces merged away
+  bool fallback = false;   ///< out of time: some regions were split greedily along their start tree (no Tabu)
+};
+
+/// Cuts `net` (a net of `mesh` with overlaps; topo = build_topology(mesh)) into overlap-free pieces as described
+/// above. The result has the shape segment_net gives: every face in one piece, parents first, overlaps 0,
+/// method "segmentation", same scale and positions. Deterministic for a seed when it finishes within time_limit.
+CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, const Net& net,
+                                     const CompactSegmentOptions& options = {});
+
+}  // namespace flowfold

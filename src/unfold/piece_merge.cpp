@@ -1,0 +1,126 @@
+#include "unfold/piece_merge.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <set>
+
+#include "unfold/face_set_unfold.h"
+
+namespace flowfold {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Border {
+  int a = -1, b = -1;                        // pieces, a < b
+  double length = 0.0;                       // 3D length of the shared edges
+  std::vector<std::array<int, 2>> hinges;    // (face of a, face of b) across each shared edge
+};
+
+std::vector<int> piece_of_faces(const Net& net) {
+  std::vector<int> piece(net.num_faces(), -1);
+  for (int k = 0; k < static_cast<int>(net.pieces.size()); ++k)
+    for (int f : net.pieces[k].faces) piece[f] = k;
+  return piece;
+}
+
+// Borders between pieces, longest first (ties by piece indices, so the order is deterministic).
+std::vector<Border> borders(const Mesh& mesh, const Topology& topo, const std::vector<int>& piece) {
+  std::map<std::pair<int, int>, Border> by_pair;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = topo.neighbor[f][k];
+      if (g < f || piece[f] < 0 || piece[g] < 0 || piece[f] == piece[g]) continue;
+      const bool f_first = piece[f] < piece[g];
+      Border& b = by_pair[{std::min(piece[f], piece[g]), std::max(piece[f], piece[g])}];
+      b.a = std::min(piece[f], piece[g]);
+      b.b = std::max(piece[f], piece[g]);
+      b.length += (mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k)).norm();
+      b.hinges.push_back(f_first ? std::array<int, 2>{f, g} : std::array<int, 2>{g, f});
+    }
+  std::vector<Border> out;
+  for (auto& [key, b] : by_pair) out.push_back(std::move(b));
+  std::stable_sort(out.begin(), out.end(), [](const Border& x, const Border& y) { return x.length > y.length; });
+  return out;
+}
+
+// The two pieces' trees as one: b's tree rerooted at its side of the hinge, hung on a's side.
+void join_trees(const Net& net, const std::array<int, 2>& hinge, std::vector<int>& start_parent,
+                const NetPiece& a, const NetPiece& b) {
+  for (int f : a.faces) start_parent[f] = net.parent[f];
+  for (int f : b.faces) start_parent[f] = net.parent[f];
+  int child = hinge[0];
+  for (int f = hinge[1]; f >= 0;) {  // reverse the path from b's hinge face to b's root
+    const int up = net.parent[f];
+    start_parent[f] = child;
+    child = f;
+    f = up;
+  }
+}
+
+}  // namespace
+
+PieceMergeResult merge_pieces(const Mesh& mesh, const Topology& topo, Net& net, const PieceMergeOptions& options) {
+  const auto t0 = Clock::now();
+  auto seconds_left = [&] {
+    return options.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  PieceMergeResult result;
+  std::vector<long> serial(net.pieces.size());  // a piece's identity: a merged piece is a new one
+  for (std::size_t k = 0; k < serial.size(); ++k) serial[k] = static_cast<long>(k);
+  long next_serial = static_cast<long>(serial.size());
+  std::set<std::pair<long, long>> failed;
+  std::vector<int> start_parent(mesh.num_faces(), -1);
+  for (;;) {
+    const std::vector<int> piece = piece_of_faces(net);
+    std::vector<char> touched(net.pieces.size(), 0);
+    bool merged = false;
+    for (const Border& border : borders(mesh, topo, piece)) {
+      if (touched[border.a] || touched[border.b] || failed.count({serial[border.a], serial[border.b]})) continue;
+      NetPiece& a = net.pieces[border.a];
+      NetPiece& b = net.pieces[border.b];
+      const int n = static_cast<int>(a.faces.size() + b.faces.size());
+      if (options.max_faces > 0 && n > options.max_faces) continue;
+      if (options.time_limit > 0.0 && seconds_left() <= 0.0) {
+        result.out_of_time = true;
+        break;
+      }
+      join_trees(net, border.hinges[border.hinges.size() / 2], start_parent, a, b);
+      std::vector<int> faces = a.faces;
+      faces.insert(faces.end(), b.faces.begin(), b.faces.end());
+      TabuOptions tabu = options.tabu;
+      tabu.max_iterations = std::max<long>(1, static_cast<long>(options.iterations_per_face * n));
+      tabu.time_limit = options.time_limit > 0.0 ? std::max(1e-3, seconds_left()) : 0.0;
+      tabu.progress = nullptr;
+      ++result.attempts;
+      const FaceSetNet u = unfold_face_set(mesh, topo, faces, tabu, start_parent);
+      if (!u.overlap_free || u.pieces.size() != 1) {
+        failed.insert({serial[border.a], serial[border.b]});
+        continue;
+      }
+      write_face_set(u, net);
+      a = u.pieces.front();
+      b.faces.clear();
+      serial[border.a] = next_serial++;
+      touched[border.a] = touched[border.b] = 1;
+      ++result.merges;
+      merged = true;
+    }
+    // Drop the emptied pieces, keeping the order (and the serials) of the others.
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < net.pieces.size(); ++k)
+      if (!net.pieces[k].faces.empty()) {
+        serial[kept] = serial[k];
+        if (kept != k) net.pieces[kept] = std::move(net.pieces[k]);
+        ++kept;
+      }
+    net.pieces.resize(kept);
+    serial.resize(kept);
+    if (!merged || result.out_of_time) break;
+  }
+  return result;
+}
+
+}  // namespace flowfold

@@ -1,0 +1,76 @@
+// Segmentation into few compact pieces (unfold/compact_segment.h) against the greedy split along Tabu's tree.
+#include <doctest/doctest.h>
+
+#include "mesh/topology.h"
+#include "unfold/compact_segment.h"
+#include "unfold/hard_meshes.h"
+#include "unfold/net_check.h"
+#include "unfold/piece_compactness.h"
+#include "unfold/segment.h"
+#include "unfold/tabu.h"
+
+using namespace flowfold;
+
+namespace {
+
+// A net Tabu gave up on: its start tree after one iteration, so the greedy split has much to cut.
+Net failed_net(const Mesh& mesh, const Topology& topo) {
+  TabuOptions tabu;
+  tabu.start = StartTree::kBreadthFirst;
+  tabu.max_iterations = 1;
+  tabu.time_limit = 0;
+  const TabuResult r = tabu_unfold(mesh, topo, tabu);
+  REQUIRE(r.overlaps > 0);
+  return r.net;
+}
+
+// Iteration budgets only, so the result does not depend on the machine's speed.
+CompactSegmentOptions budgeted() {
+  CompactSegmentOptions o;
+  o.time_limit = 0;
+  o.region_faces = 150;
+  o.merge_iterations_per_face = 2.0;
+  o.merge_max_faces = 600;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("segment_compact: overlap-free pieces, every face once, far fewer and more compact than the greedy split") {
+  const Mesh meshes[] = {make_spiky_sphere(2, 0.5, 2.0, 7), make_genus4_plate()};
+  for (const Mesh& mesh : meshes) {
+    CAPTURE(mesh.num_faces());
+    const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+    const Net start = failed_net(mesh, topo);
+    const Net greedy = segment_net(mesh, topo, start);
+    const CompactSegmentResult compact = segment_compact(mesh, topo, start, budgeted());
+    const Net& net = compact.net;
+    CHECK(net.method == "segmentation");
+    CHECK_FALSE(compact.fallback);
+    const NetCheck check = check_net(mesh, topo, net);  // brute-force overlap count, lengths, tree, orientation
+    CHECK(check.ok);
+    CHECK(check.overlaps == 0);
+    std::vector<int> seen(mesh.num_faces(), 0);
+    for (const NetPiece& p : net.pieces)
+      for (int f : p.faces) ++seen[f];
+    for (int s : seen) CHECK(s == 1);
+    // The bound: at most a quarter of the greedy split's pieces (measured: see docs/benchmarks.md, session 13).
+    CHECK(4 * net.pieces.size() <= greedy.pieces.size());
+    // Compactness of the whole cut: total outline / sqrt(total area), not worse than the greedy split's.
+    const Compactness c = piece_compactness(mesh, topo, net), g = piece_compactness(mesh, topo, greedy);
+    CHECK(c.cut_length <= g.cut_length);
+  }
+}
+
+TEST_CASE("segment_compact is deterministic for a seed") {
+  const Mesh mesh = make_spiky_sphere(2, 0.5, 2.0, 7);
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  const Net start = failed_net(mesh, topo);
+  const CompactSegmentResult a = segment_compact(mesh, topo, start, budgeted());
+  const CompactSegmentResult b = segment_compact(mesh, topo, start, budgeted());
+  CHECK(a.net.parent == b.net.parent);
+  REQUIRE(a.net.pieces.size() == b.net.pieces.size());
+  for (std::size_t k = 0; k < a.net.pieces.size(); ++k) CHECK(a.net.pieces[k].faces == b.net.pieces[k].faces);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) CHECK(a.net.corners[f][k] == b.net.corners[f][k]);
+}
