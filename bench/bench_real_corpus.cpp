@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bench/corpus.h"
@@ -106,6 +107,78 @@ std::vector<Mesh> pieces_of(const Mesh& mesh) {
   return out;
 }
 
+ScanCleanupOptions cleanup_options(const Options& o) {
+  ScanCleanupOptions co;
+  if (o.fill_edges > 0) {
+    co.hole_edges = std::max(co.hole_edges, o.fill_edges);
+    co.hole_perimeter = 1e9;  // any size: a scan's open base, a model's missing cap
+  }
+  return co;
+}
+
+// validate_mesh splits a vertex where two fans touch into copies at the same place; load_mesh's weld joins them
+// again when the file is read, and on a scan the cleanup's hole fills over such copies then become duplicate
+// faces and open the surface (the dragon res4 read back with 388 boundary edges). Each copy is moved by
+// 1e-5 of the diagonal towards the centre of its own faces, 100x the weld's tolerance: they stay apart.
+void separate_copies(Mesh& mesh) {
+  std::vector<int> order(mesh.positions.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  auto less = [&](int a, int b) {
+    const Vec3 &p = mesh.positions[a], &q = mesh.positions[b];
+    return std::tie(p.x(), p.y(), p.z(), a) < std::tie(q.x(), q.y(), q.z(), b);
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<Vec3> ring(mesh.positions.size(), Vec3::Zero());
+  std::vector<int> count(mesh.positions.size(), 0);
+  for (const Triangle& t : mesh.faces) {
+    const Vec3 c = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+    for (int v : t) {
+      ring[v] += c;
+      ++count[v];
+    }
+  }
+  const double step = 1e-5 * bounding_box(mesh.positions).diagonal();
+  std::vector<Vec3> moved = mesh.positions;
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i + 1;
+    while (j < order.size() && mesh.positions[order[j]] == mesh.positions[order[i]]) ++j;
+    for (std::size_t k = i; j - i > 1 && k < j; ++k) {
+      const int v = order[k];
+      if (count[v] == 0) continue;
+      const Vec3 towards = ring[v] / count[v] - mesh.positions[v];
+      if (towards.norm() > 0.0) moved[v] += step * towards.normalized();
+    }
+    i = j;
+  }
+  mesh.positions = std::move(moved);
+}
+
+// Writes `mesh` to `path` and reads it back as the bench will (load_mesh welds, validate_mesh repairs). On a
+// scan, vertices the cleanup kept apart can weld on reading and open the surface again (the dragon res4:
+// 112 faces duplicated once welded, 388 boundary edges); then the read mesh is cleaned and written again, up to
+// three times. Returns the reason the file still fails the filter (the file is removed), or empty; `faces` is
+// the written mesh's face count.
+std::string write_as_read(const fs::path& path, Mesh mesh, const std::string& comment, const Options& o, int& faces) {
+  std::string why;
+  for (int round = 0; round < 3; ++round) {
+    separate_copies(mesh);
+    write_obj(path.string(), mesh, comment);
+    faces = mesh.num_faces();
+    Mesh read = load_mesh(path.string());
+    const MeshReport report = validate_mesh(read);
+    why = bench::corpus_rejection(report, o.any_genus);
+    if (why.empty() || !o.cleanup || !report.unfoldable()) break;
+    ScanCleanupReport cleaned;
+    mesh = clean_scan(read, cleanup_options(o), cleaned);
+    if (!cleaned.changed()) break;
+  }
+  if (!why.empty()) {
+    std::error_code ec;
+    fs::remove(path, ec);
+  }
+  return why;
+}
+
 Options parse(int argc, char** argv) {
   Options o;
   std::vector<std::string> positional;
@@ -160,12 +233,7 @@ int main(int argc, char** argv) {
       std::string why = bench::corpus_rejection(report, o.any_genus);
       if (!why.empty() && o.cleanup && report.unfoldable()) {
         ScanCleanupReport cleaned;
-        ScanCleanupOptions co;
-        if (o.fill_edges > 0) {
-          co.hole_edges = std::max(co.hole_edges, o.fill_edges);
-          co.hole_perimeter = 1e9;  // any size: a scan's open base, a model's missing cap
-        }
-        Mesh clean = clean_scan(mesh, co, cleaned);
+        Mesh clean = clean_scan(mesh, cleanup_options(o), cleaned);
         if (cleaned.changed()) {
           MeshReport again = validate_mesh(clean);
           const std::string after = bench::corpus_rejection(again, o.any_genus);
@@ -193,11 +261,17 @@ int main(int argc, char** argv) {
           const std::string name = output_name(rel);
           const std::string piece_out = name.substr(0, name.size() - 4) + "_part" + std::to_string(part) + ".obj";
           fs::create_directories((fs::path(o.out) / piece_out).parent_path(), ec);
-          write_obj((fs::path(o.out) / piece_out).string(), piece,
-                    "part " + std::to_string(part) + " of " + rel + " by bench_real_corpus --parts");
+          int piece_faces = 0;
+          const std::string as_read =
+              write_as_read(fs::path(o.out) / piece_out, piece,
+                            "part " + std::to_string(part) + " of " + rel + " by bench_real_corpus --parts", o, piece_faces);
+          if (!as_read.empty()) {
+            why += "; part " + std::to_string(part) + " as read back: " + as_read;
+            continue;
+          }
           output += (output.empty() ? "" : " ") + piece_out;
           if (const std::string g = genus_note(piece); !g.empty()) why += "; part " + std::to_string(part) + ": " + g;
-          out_faces += piece.num_faces();
+          out_faces += piece_faces;
           ++taken;
           ++written;
         }
@@ -228,10 +302,17 @@ int main(int argc, char** argv) {
         if (const std::string g = genus_note(mesh); !g.empty()) note += std::string(note.empty() ? "" : "; ") + g;
         output = output_name(rel);
         fs::create_directories((fs::path(o.out) / output).parent_path(), ec);
-        write_obj((fs::path(o.out) / output).string(), mesh, "from " + rel + " by bench_real_corpus");
-        out_faces = mesh.num_faces();
-        status = "kept";
-        ++written;
+        const std::string as_read =
+            write_as_read(fs::path(o.out) / output, mesh, "from " + rel + " by bench_real_corpus", o, out_faces);
+        if (as_read.empty()) {
+          status = "kept";
+          ++written;
+        } else {
+          status = "rejected";
+          note += std::string(note.empty() ? "" : "; ") + "as read back: " + as_read;
+          output.clear();
+          out_faces = 0;
+        }
       }
     } catch (const Error& e) {
       status = "rejected";
