@@ -173,7 +173,8 @@ std::string enlarged_text(double enlarged) {
 // The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
 // they were made, the worst distance, time, the files written.
 void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r, const FaceBudgetReport& budget,
-                   double min_edge, double enlarged, const SheetsWritten& sheets, const std::string& written) {
+                   const std::string& flattened, double min_edge, double enlarged, const SheetsWritten& sheets,
+                   const std::string& written) {
   std::vector<std::string> parts;
   const size_t pieces = r.net.pieces.size();
   std::string head = std::to_string(mesh.num_faces()) + " faces, " + plural(static_cast<long>(pieces), "piece") + ", " +
@@ -202,6 +203,7 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
   char time[64];
   std::snprintf(time, sizeof time, "%ld iterations, %.2f s", r.iterations, r.seconds);
   parts.push_back(time);
+  if (!flattened.empty()) parts.push_back(flattened + " (--flat-below 0 folds them)");
   if (budget.decimated) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " in %.2f s", budget.seconds);
@@ -239,6 +241,17 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
 // A decimated model whose median printed edge is this many times --min-edge lost detail it could keep.
 constexpr double kOvershoot = 1.3;
 
+// What every round of a job starts from: the model as loaded (thin parts flattened), the options, and the
+// title block's notes on what was done to the model before any round.
+struct Job {
+  const Mesh& loaded;
+  const UnfoldArgs& args;
+  const UnfoldPolicyOptions& options;
+  const SheetPlan& plan;
+  bool budget_applies = false;
+  std::vector<std::string> notes;
+};
+
 // One pass of the job: the face budget, the unfold, the layout (not yet written).
 struct Run {
   Mesh mesh;
@@ -246,11 +259,12 @@ struct Run {
   FaceBudgetReport budget;
   Sheets sheets;
   double enlarged = 0;  ///< > 0: laid out at this many times the page-fitting scale to reach --min-edge
+  std::vector<std::string> job_notes;  ///< Job::notes, first on the title block
 };
 
-// The title block's notes for `run`: what decimation and enlarging did.
+// The title block's notes for `run`: what was done to the model, what decimation and enlarging did.
 std::vector<std::string> round_notes(const Run& run, double min_edge) {
-  std::vector<std::string> notes;
+  std::vector<std::string> notes = run.job_notes;
   if (run.budget.decimated)
     notes.push_back("decimated from " + grouped(run.budget.from) + " to " + grouped(run.budget.to) +
                     " faces to be cut by hand" +
@@ -270,16 +284,18 @@ void lay_out(Run& run, const SheetPlan& plan, const LayoutCliOptions& layout, do
                               approximation_deviation(run.mesh, run.result));
 }
 
-Run run_once(const Mesh& loaded, const UnfoldArgs& args, const UnfoldPolicyOptions& options, const SheetPlan& plan,
-             bool budget_applies, DecimationSource& shared, const RoundRequest& request,
+Run run_once(const Job& job, DecimationSource& shared, const RoundRequest& request,
              const std::function<bool(const Mesh&)>& worth_unfolding = {}) {
   Run run;
-  run.mesh = budget_applies ? apply_face_budget(loaded, args.faces, plan.layout, run.budget, shared, request) : loaded;
+  run.job_notes = job.notes;
+  run.mesh = job.budget_applies
+                 ? apply_face_budget(job.loaded, job.args.faces, job.plan.layout, run.budget, shared, request)
+                 : job.loaded;
   if (worth_unfolding && !worth_unfolding(run.mesh)) return run;  // no net: not taken
   const Topology topo = build_topology(run.mesh.num_vertices(), run.mesh.faces);
-  run.result = unfold_mesh(run.mesh, topo, options);
-  if (args.out.empty() || run.result.net.parent.empty()) return run;
-  lay_out(run, plan, args.layout);
+  run.result = unfold_mesh(run.mesh, topo, job.options);
+  if (job.args.out.empty() || run.result.net.parent.empty()) return run;
+  lay_out(run, job.plan, job.args.layout);
   return run;
 }
 
@@ -447,9 +463,15 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     args->layout.quiet = args->layout.quiet || global.quiet;
     ProgressLine progress(!global.quiet && isatty(STDERR_FILENO));
     options.progress = progress.callback();
+    // Walls, floors and rafters a millimetre thick at the sheets' size cannot be folded: each is cut flat.
+    ThinPartsReport thin;
+    const Mesh model = budget_applies ? flatten_for_paper(loaded, args->faces, plan.layout, thin) : loaded;
+    Job job{model, *args, options, plan, budget_applies, {}};
+    const std::string flattened = thin_parts_text(thin, args->faces);
+    if (!flattened.empty()) job.notes.push_back(flattened + ": cut them from card");
     std::vector<Run> rounds;
     DecimationSource shared;
-    rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, shared, {}));
+    rounds.push_back(run_once(job, shared, {}));
     // Fitted to the page, the scale is an estimate until the layout (a model of many parts is fitted piece by
     // piece, not as one net): when the median printed edge came out short of --min-edge, or far past it after
     // decimating, decimate again for the scale the layout found (twice at most).
@@ -464,11 +486,11 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
       const bool short_of = printed < args->faces.min_edge && !last.budget.floored;  // fewer faces are to be had
       const int between = count_between(rounds, args->faces.min_edge);
       if (between > 0)
-        rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, shared, {found_scale, between}));
+        rounds.push_back(run_once(job, shared, {found_scale, between}));
       else if (between < 0)
         break;
       else if (short_of || (last.budget.decimated && printed > kOvershoot * args->faces.min_edge))
-        rounds.push_back(run_once(loaded, *args, options, plan, budget_applies, shared, {found_scale}));
+        rounds.push_back(run_once(job, shared, {found_scale}));
       else
         break;
     }
@@ -478,7 +500,7 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
         r.known_scale = run.sheets.scale;
         r.exact_target = run.mesh.num_faces();
         const int short_now = edges_printed_under(run.mesh, run.sheets.scale, kNoTabEdge);
-        return run_once(loaded, *args, options, plan, budget_applies, shared, r, [&](const Mesh& m) {
+        return run_once(job, shared, r, [&](const Mesh& m) {
           return edges_printed_under(m, run.sheets.scale, kNoTabEdge) <= kFewerShort * short_now;
         });
       };
@@ -521,7 +543,7 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     SheetsWritten sheets;
     if (!args->out.empty()) sheets = write_laid_out_sheets(run.sheets, mesh, used, args->layout);
     if (!global.quiet)
-      print_summary(args->path, mesh, result, budget, args->faces.min_edge, run.enlarged, sheets,
+      print_summary(args->path, mesh, result, budget, flattened, args->faces.min_edge, run.enlarged, sheets,
                     written_part(sheets, others));
     return result.net.overlaps == 0 ? kExitOk : kExitIncomplete;
   };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "cli/lengths.h"
 #include "core/error.h"
@@ -136,11 +137,36 @@ void add_face_budget_options(CLI::App* cmd, FaceBudgetOptions& o) {
   cmd->add_option("--min-edge", o.min_edge, "Median printed edge --faces auto aims for (default 8mm)")
       ->group(g)
       ->transform(length_mm());
+  cmd->add_option("--flat-below", o.flat_below,
+                  "Cut a plate-like part thinner than this when printed as one flat sheet, its widest side "
+                  "(default 2mm; 0: fold every part)")
+      ->group(g)
+      ->transform(length_mm());
 }
 
 void check_face_budget(const FaceBudgetOptions& o) {
   if (o.faces != "auto" && o.faces != "all") parse_count(o.faces);
   if (!(o.min_edge > 0 && o.min_edge <= 200)) throw UsageError("--min-edge must be in (0, 200] mm");
+  if (!(o.flat_below >= 0 && o.flat_below <= 50)) throw UsageError("--flat-below must be in [0, 50] mm");
+}
+
+Mesh flatten_for_paper(const Mesh& mesh, const FaceBudgetOptions& o, const LayoutOptions& layout,
+                       ThinPartsReport& report) {
+  report = ThinPartsReport{};
+  const double scale = expected_scale(mesh, layout);
+  if (!(o.flat_below > 0) || !(scale > 0)) return mesh;
+  Mesh out = flatten_thin_parts(mesh, o.flat_below / scale, report);
+  const double flat_scale = expected_scale(out, layout);
+  if (report.parts > 0 && flat_scale > 0 && flat_scale != scale) out = flatten_thin_parts(mesh, o.flat_below / flat_scale, report);
+  return out;
+}
+
+std::string thin_parts_text(const ThinPartsReport& report, const FaceBudgetOptions& o) {
+  if (report.parts == 0) return "";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%d part%s thinner than %.3g mm cut as one flat sheet each (%s widest side)",
+                report.parts, report.parts == 1 ? "" : "s", o.flat_below, report.parts == 1 ? "its" : "their");
+  return buf;
 }
 
 std::string grouped(long n) {

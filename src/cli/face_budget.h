@@ -9,6 +9,7 @@
 #include "layout/layout.h"
 #include "mesh/mesh.h"
 #include "mesh/scan_cleanup.h"
+#include "mesh/thin_parts.h"
 
 namespace flowfold::cli {
 
@@ -16,12 +17,16 @@ struct FaceBudgetOptions {
   std::string faces = "auto";  ///< N, auto or all
   bool faces_given = false;    ///< --faces was on the command line (then --net-json alone decimates too)
   double min_edge = 8;         ///< mm: the median printed edge `auto` aims for
+  /// mm: a plate-like part thinner than this at the printed size is cut as one flat sheet (0: never). 2 mm, the
+  /// edge below which no tab fits: a plate's rim is a strip as wide as the plate is thick.
+  double flat_below = 2;
 };
 
-/// Adds --faces and --min-edge to `cmd`.
+/// Adds --faces, --min-edge and --flat-below to `cmd`.
 void add_face_budget_options(CLI::App* cmd, FaceBudgetOptions& o);
 
-/// \throw UsageError for a --faces that is not a count >= 4, auto or all, or a --min-edge outside (0, 200] mm.
+/// \throw UsageError for a --faces that is not a count >= 4, auto or all, a --min-edge outside (0, 200] mm or a
+/// --flat-below outside [0, 50] mm.
 void check_face_budget(const FaceBudgetOptions& o);
 
 /// What decimation did, for the summary and the title block.
@@ -42,6 +47,15 @@ struct FaceBudgetReport {
 /// or without one an estimate of the page-fitting scale from the surface area (nets of buildable face
 /// counts cover about kFitCoverage of the page area below the title block; measured, docs/cli.md).
 double expected_scale(const Mesh& mesh, const LayoutOptions& layout);
+
+/// `mesh` with its parts thinner than `o.flat_below` at the sheets' size (expected_scale, estimated again once
+/// the parts are flat, as a fitted model's scale grows when its area shrinks) each cut as its widest side
+/// (mesh/thin_parts.h); `mesh` itself when there are none or o.flat_below is 0.
+Mesh flatten_for_paper(const Mesh& mesh, const FaceBudgetOptions& o, const LayoutOptions& layout,
+                       ThinPartsReport& report);
+
+/// "12 parts thinner than 2 mm cut as one flat sheet each (their widest side)", or empty when none.
+std::string thin_parts_text(const ThinPartsReport& report, const FaceBudgetOptions& o);
 
 /// What every round of a job decimates from, made once per job (for one mesh and one FaceBudgetOptions):
 /// with `auto` the scan cleaned, and a dense model decimated once to an intermediate count, so that the rounds
