@@ -43,6 +43,9 @@ void report(const char* way, const Mesh& mesh, const Topology& topo, const Net& 
               way, net.pieces.size(), 500.0 * net.pieces.size() / mesh.num_faces(), c.cut_length / std::sqrt(c.area),
               c.weighted, seconds,
               check.ok ? "ok" : check.problems.front().c_str(), o.count_overlaps ? "" : " (overlaps not counted)");
+  int small = 0, medium = 0, large = 0;  // pieces of at most 5 faces, at most 50, more
+  for (const NetPiece& p : net.pieces) (p.faces.size() <= 5 ? small : p.faces.size() <= 50 ? medium : large) += 1;
+  std::printf("           pieces of 1-5 faces %d, 6-50 faces %d, more %d\n", small, medium, large);
 }
 
 }  // namespace
@@ -93,8 +96,9 @@ int main(int argc, char** argv) {
     t = now();
     const CompactSegmentResult c = segment_compact(sub.mesh, topo, piece, options);
     report("compact", sub.mesh, topo, c.net, now() - t);
-    std::printf("           %d regions, %d halved, %d split greedily, %d merged%s\n", c.regions, c.splits,
-                c.greedy_regions, c.merges, c.fallback ? ", FELL BACK to greedy (out of time)" : "");
+    std::printf("           %d regions, %d halved, %d split greedily (%.1f s), %d merged of %d tried (%.1f s)%s\n",
+                c.regions, c.splits, c.greedy_regions, c.region_seconds, c.merges, c.merge_attempts, c.merge_seconds,
+                c.fallback ? ", some regions without Tabu (out of time)" : "");
   }
   return 0;
 }

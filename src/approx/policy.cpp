@@ -111,7 +111,7 @@ Net segment_piece(const SubMesh& sub, const Topology& sub_topo, const Net& tabu_
   if (options.progress) options.progress("segmentation", -1.0, std::to_string(sub.mesh.num_faces()) + " faces");
   CompactSegmentResult r = segment_compact(sub.mesh, sub_topo, restrict_net(tabu_net, sub), segment);
   notes.push_back(label + "segmented into " + std::to_string(r.net.pieces.size()) + " pieces" +
-                  (r.fallback ? " (greedily: out of time)"
+                  (r.fallback ? " (greedy split: out of time)"
                               : " (" + std::to_string(r.regions) + " regions, " + std::to_string(r.splits) +
                                     " halved, " + std::to_string(r.merges) + " merged)"));
   return std::move(r.net);

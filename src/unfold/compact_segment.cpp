@@ -84,13 +84,26 @@ CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, con
     }
   }
 
+  result.region_seconds = options.time_limit - seconds_left();
   PieceMergeOptions merge;
   merge.tabu = tabu;
   merge.iterations_per_face = options.merge_iterations_per_face;
   merge.max_faces = options.merge_max_faces;
   merge.time_limit = timed ? std::max(1e-3, seconds_left()) : 0.0;
-  result.merges = merge_pieces(mesh, topo, out, merge).merges;
+  const PieceMergeResult merged = merge_pieces(mesh, topo, out, merge);
+  result.merges = merged.merges;
+  result.merge_attempts = merged.attempts;
+  result.merge_seconds = options.time_limit - seconds_left() - result.region_seconds;
   out.overlaps = 0;
+  // Never more pieces than the greedy split of the given net (dense scans whose regions Tabu mostly cannot unfold
+  // in the time end up in many small pieces either way).
+  Net greedy = segment_net(mesh, topo, net);
+  if (greedy.pieces.size() < out.pieces.size()) {
+    greedy.face_region = net.face_region;
+    greedy.flat_length_error = net.flat_length_error;
+    out = std::move(greedy);
+    result.fallback = true;
+  }
   return result;
 }
 

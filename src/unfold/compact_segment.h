@@ -33,7 +33,11 @@ struct CompactSegmentResult {
   int splits = 0;          ///< regions halved because Tabu could not unfold them
   int greedy_regions = 0;  ///< regions split greedily along Tabu's best tree
   int merges = 0;          ///< pieces merged away
-  bool fallback = false;   ///< out of time: some regions were split greedily along their start tree (no Tabu)
+  int merge_attempts = 0;  ///< unions tried
+  double region_seconds = 0.0, merge_seconds = 0.0;  ///< time spent unfolding the regions, merging
+  /// Out of time, some regions were split greedily along their start tree (no Tabu); when that left more pieces
+  /// than the greedy split of `net` (segment_net), the result is that split.
+  bool fallback = false;
 };
 
 /// Cuts `net` (a net of `mesh` with overlaps; topo = build_topology(mesh)) into overlap-free pieces as described

@@ -26,8 +26,10 @@ std::vector<int> piece_of_faces(const Net& net) {
   return piece;
 }
 
-// Borders between pieces, longest first (ties by piece indices, so the order is deterministic).
-std::vector<Border> borders(const Mesh& mesh, const Topology& topo, const std::vector<int>& piece) {
+// Borders between pieces: those of a small piece first (absorbing it is cheap and usually works), then longest
+// first (ties by piece indices, so the order is deterministic).
+std::vector<Border> borders(const Mesh& mesh, const Topology& topo, const Net& net, const std::vector<int>& piece,
+                            int small_faces) {
   std::map<std::pair<int, int>, Border> by_pair;
   for (int f = 0; f < mesh.num_faces(); ++f)
     for (int k = 0; k < 3; ++k) {
@@ -42,7 +44,13 @@ std::vector<Border> borders(const Mesh& mesh, const Topology& topo, const std::v
     }
   std::vector<Border> out;
   for (auto& [key, b] : by_pair) out.push_back(std::move(b));
-  std::stable_sort(out.begin(), out.end(), [](const Border& x, const Border& y) { return x.length > y.length; });
+  auto small = [&](const Border& x) {
+    return std::min(net.pieces[x.a].faces.size(), net.pieces[x.b].faces.size()) <= std::size_t(small_faces);
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const Border& x, const Border& y) {
+    if (small(x) != small(y)) return small(x);
+    return x.length > y.length;
+  });
   return out;
 }
 
@@ -75,10 +83,10 @@ PieceMergeResult merge_pieces(const Mesh& mesh, const Topology& topo, Net& net, 
   std::vector<int> start_parent(mesh.num_faces(), -1);
   for (;;) {
     const std::vector<int> piece = piece_of_faces(net);
-    std::vector<char> touched(net.pieces.size(), 0);
+    std::vector<char> removed(net.pieces.size(), 0);
     bool merged = false;
-    for (const Border& border : borders(mesh, topo, piece)) {
-      if (touched[border.a] || touched[border.b] || failed.count({serial[border.a], serial[border.b]})) continue;
+    for (const Border& border : borders(mesh, topo, net, piece, options.small_faces)) {
+      if (removed[border.a] || removed[border.b] || failed.count({serial[border.a], serial[border.b]})) continue;
       NetPiece& a = net.pieces[border.a];
       NetPiece& b = net.pieces[border.b];
       const int n = static_cast<int>(a.faces.size() + b.faces.size());
@@ -87,15 +95,22 @@ PieceMergeResult merge_pieces(const Mesh& mesh, const Topology& topo, Net& net, 
         result.out_of_time = true;
         break;
       }
-      join_trees(net, border.hinges[border.hinges.size() / 2], start_parent, a, b);
       std::vector<int> faces = a.faces;
       faces.insert(faces.end(), b.faces.begin(), b.faces.end());
+      // A small piece is only hung on as it is, at a few places along the border (no Tabu iteration: where it
+      // overlaps, Tabu rarely finds room quickly); a larger union gets Tabu iterations from the middle hinge.
+      const bool small = std::min(a.faces.size(), b.faces.size()) <= std::size_t(options.small_faces);
+      const std::size_t tries = small ? std::min<std::size_t>(options.small_hinges, border.hinges.size()) : 1;
       TabuOptions tabu = options.tabu;
-      tabu.max_iterations = std::max<long>(1, static_cast<long>(options.iterations_per_face * n));
-      tabu.time_limit = options.time_limit > 0.0 ? std::max(1e-3, seconds_left()) : 0.0;
+      tabu.max_iterations = small ? 1 : std::max<long>(1, static_cast<long>(options.iterations_per_face * n));
       tabu.progress = nullptr;
-      ++result.attempts;
-      const FaceSetNet u = unfold_face_set(mesh, topo, faces, tabu, start_parent);
+      FaceSetNet u;
+      for (std::size_t t = 0; t < tries && !u.overlap_free; ++t) {
+        join_trees(net, border.hinges[(2 * t + 1) * border.hinges.size() / (2 * tries)], start_parent, a, b);
+        tabu.time_limit = options.time_limit > 0.0 ? std::max(1e-3, seconds_left()) : 0.0;
+        ++result.attempts;
+        u = unfold_face_set(mesh, topo, faces, tabu, start_parent);
+      }
       if (!u.overlap_free || u.pieces.size() != 1) {
         failed.insert({serial[border.a], serial[border.b]});
         continue;
@@ -104,7 +119,7 @@ PieceMergeResult merge_pieces(const Mesh& mesh, const Topology& topo, Net& net, 
       a = u.pieces.front();
       b.faces.clear();
       serial[border.a] = next_serial++;
-      touched[border.a] = touched[border.b] = 1;
+      removed[border.b] = 1;  // a keeps its index (and its other borders, whose faces on its side stay in it)
       ++result.merges;
       merged = true;
     }

@@ -14,6 +14,8 @@ struct PieceMergeOptions {
   double iterations_per_face = 10.0;       ///< Tabu iterations per face of the union an attempt may take
   int max_faces = 0;                       ///< unions above this many faces are not tried (0: no limit)
   double time_limit = 0.0;                 ///< seconds for all attempts together (<= 0: none)
+  int small_faces = 20;                    ///< borders of pieces this small are tried first, without Tabu iterations
+  int small_hinges = 4;                    ///< hinges along the border a small piece is tried on
 };
 
 struct PieceMergeResult {
@@ -23,8 +25,8 @@ struct PieceMergeResult {
 };
 
 /// Merges pieces of `net` (overlap-free, a net of `mesh`; topo = build_topology(mesh)) in rounds: each round tries
-/// the pairs of adjacent pieces longest shared border first (3D length), each piece at most once per round, and
-/// never a pair that failed before; it stops when a round merges nothing or the time is spent. A merged piece
+/// the pairs of adjacent pieces found at its start, those with a small piece first, then longest shared border first
+/// (3D length), never a pair that failed before (a merged piece is a new one); it stops when a round merges nothing or the time is spent. A merged piece
 /// takes the place of the earlier of the two. Every piece stays overlap-free. Deterministic when it stops before
 /// the time limit.
 PieceMergeResult merge_pieces(const Mesh& mesh, const Topology& topo, Net& net, const PieceMergeOptions& options);
