@@ -118,3 +118,29 @@ TEST_CASE("a corner tetrahedron is one-sided: not a plate") {
   CHECK(flatten_thin_parts(corner, 10.0, report).num_faces() == 4);
   CHECK(report.parts == 0);
 }
+
+TEST_CASE("members meeting without sharing corners are stitched into one sheet") {
+  // A 10 x 10 x 0.5 plate whose top is two members: the left one's edge x = 5 runs past the right one's corner
+  // (5, 5), a T-junction as modelled roof trusses have. Flat, the slit would be cut; stitched, the top is one
+  // sheet whose outline is the square's six edges.
+  Mesh m;
+  const double z = 0.5;
+  m.positions = {Vec3(0, 0, z),  Vec3(5, 0, z),   Vec3(10, 0, z),  Vec3(10, 10, z), Vec3(5, 10, z), Vec3(0, 10, z),
+                 Vec3(5, 5, z),  Vec3(0, 0, 0),   Vec3(10, 0, 0),  Vec3(10, 10, 0), Vec3(0, 10, 0)};
+  enum { t0, t1, t2, t3, t4, t5, mid, b0, b2, b3, b5 };
+  const int faces[][3] = {{t0, t1, t4}, {t0, t4, t5},                          // left member
+                          {t1, t2, mid}, {mid, t2, t3}, {mid, t3, t4},         // right member, corner on x = 5
+                          {b0, b3, b2}, {b0, b5, b3},                          // bottom
+                          {b0, b2, t1}, {b0, t1, t0}, {b2, t2, t1},            // rim y = 0
+                          {b3, b5, t4}, {b3, t4, t3}, {b5, t5, t4},            // rim y = 10
+                          {b0, t0, t5}, {b0, t5, b5}, {b2, b3, t3}, {b2, t3, t2}};  // rims x = 0, x = 10
+  for (const auto& f : faces) m.add_face(f[0], f[1], f[2]);
+  REQUIRE(boundary_edges(m) == 3);  // the slit: (5,0)-(5,10) on one side, (5,0)-(5,5)-(5,10) on the other
+  ThinPartsReport report;
+  const Mesh flat = flatten_thin_parts(m, 1.0, report);
+  CHECK(report.parts == 1);
+  CHECK(flat.num_faces() == 6);  // the left member's face along x = 5 split at (5, 5)
+  CHECK(area(flat) == doctest::Approx(100));
+  CHECK(boundary_edges(flat) == 6);
+  CHECK(normal_spread(flat) < 1e-6);
+}
