@@ -102,12 +102,16 @@ bool best_approximation(const Mesh& mesh, const Topology& topo, const UnfoldPoli
 }
 
 // A piece Tabu left overlapping, cut into few compact overlap-free pieces (unfold/compact_segment.h) within
-// `budget` seconds (at least Tabu's own budget), as a net of the piece's sub-mesh.
+// `budget` seconds, but at least this piece's share (by faces, of `failing_faces`) of 3 x Tabu's own budget up to
+// 60 s: the flows tried before may have spent the approximation budget, and at 10 s the regions of a 10 000-face
+// scan are not all through Tabu. Returns a net of the piece's sub-mesh.
 Net segment_piece(const SubMesh& sub, const Topology& sub_topo, const Net& tabu_net, const UnfoldPolicyOptions& options,
-                  double budget, const std::string& label, std::vector<std::string>& notes) {
+                  double budget, long failing_faces, const std::string& label, std::vector<std::string>& notes) {
   CompactSegmentOptions segment;
   segment.tabu = options.tabu;
-  segment.time_limit = options.tabu.time_limit > 0.0 ? std::max(budget, options.tabu.time_limit) : 0.0;
+  const double floor = std::min(3.0 * options.tabu.time_limit, 60.0) * sub.mesh.num_faces() /
+                       static_cast<double>(std::max<long>(1, failing_faces));
+  segment.time_limit = options.tabu.time_limit > 0.0 ? std::max(budget, floor) : 0.0;
   if (options.progress) options.progress("segmentation", -1.0, std::to_string(sub.mesh.num_faces()) + " faces");
   CompactSegmentResult r = segment_compact(sub.mesh, sub_topo, restrict_net(tabu_net, sub), segment);
   notes.push_back(label + "segmented into " + std::to_string(r.net.pieces.size()) + " pieces" +
@@ -128,8 +132,12 @@ UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, c
   out.net = tabu_net;
   if (out.net.positions.empty()) out.net.positions = mesh.positions;
   std::vector<int> failing;  // the pieces Tabu left overlapping, in order (its exact per-piece counts)
+  long failing_faces = 0;
   for (int k = 0; k < static_cast<int>(piece_overlaps.size()); ++k)
-    if (piece_overlaps[k] > 0) failing.push_back(k);
+    if (piece_overlaps[k] > 0) {
+      failing.push_back(k);
+      failing_faces += static_cast<long>(tabu_net.pieces[k].faces.size());
+    }
   const bool timed = options.approx_time_limit > 0.0;
   const auto t0 = Clock::now();
   bool segmented = false;
@@ -159,7 +167,7 @@ UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, c
     for (const std::string& note : piece_notes) notes.push_back(label + note);
     if (!found) {
       const double left = timed ? (options.approx_time_limit - seconds_since(t0)) / double(failing.size() - k) : 0.0;
-      const Net pieces = segment_piece(sub, sub_topo, tabu_net, options, left, label, notes);
+      const Net pieces = segment_piece(sub, sub_topo, tabu_net, options, left, failing_faces, label, notes);
       merge_piece_net(out.net, piece, sub, pieces);
       segmented = true;
       tally[piece].route = "segmentation";
@@ -279,7 +287,12 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
     const auto t_segment = Clock::now();
     if (out.net.positions.empty()) out.net.positions = mesh.positions;
     int failing = 0;
-    for (const PieceOutcome& p : out.pieces) failing += !p.overlap_free;
+    long failing_faces = 0;
+    for (const PieceOutcome& p : out.pieces)
+      if (!p.overlap_free) {
+        ++failing;
+        failing_faces += p.faces;
+      }
     int done = 0;
     for (std::size_t k = 0; k < tabu_net.pieces.size(); ++k) {
       if (out.pieces[k].overlap_free) continue;
@@ -292,7 +305,7 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
                                                            : "";
       const SubMesh sub = extract_faces(mesh, tabu_net.pieces[k].faces);
       const Topology sub_topo = build_topology(sub.mesh.num_vertices(), sub.mesh.faces);
-      const Net pieces = segment_piece(sub, sub_topo, tabu_net, options, left, label, out.notes);
+      const Net pieces = segment_piece(sub, sub_topo, tabu_net, options, left, failing_faces, label, out.notes);
       merge_piece_net(out.net, static_cast<int>(k), sub, pieces);
       out.pieces[k] = {out.pieces[k].faces, "segmentation", true, false, 0.0, static_cast<int>(pieces.pieces.size())};
     }
