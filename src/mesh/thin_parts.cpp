@@ -35,9 +35,9 @@ struct ThinAxis {
   double width = 0;  ///< the extent along the middle principal axis
 };
 
-// A plate or a flat beam is at most this thick for its width; a lump (a cube, a tetrahedron, whose principal
-// axes are any) is not.
-constexpr double kPlateAspect = 0.7;
+// A plate or a beam is at most this thick for its width (regr01's 8 x 10 beams: 0.8); a lump (a cube, a
+// tetrahedron, whose principal axes are any) is not, and has no side of a quarter of its area besides.
+constexpr double kPlateAspect = 0.9;
 
 BoundingBox bounding_box_of(const Mesh& mesh, const std::vector<int>& vertices) {
   BoundingBox box;

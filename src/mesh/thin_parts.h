@@ -18,7 +18,7 @@ struct ThinPartsReport {
 /// `mesh` with every plate-like component (not debris: 10 faces or 0.1 % of the area) thinner than
 /// `max_thickness` (model units) replaced by its widest side: the faces facing one way along the component's
 /// thinnest principal axis (within 10°), taken when they hold at least a quarter of its area and the opposite
-/// side nearly as much, and the part is at most 0.7 times as thick as it is wide (a plate or a flat beam, not a
+/// side nearly as much, and the part is at most 0.9 times as thick as it is wide (a plate or a flat beam, not a
 /// tube, a wedge or a lump); the side with more area (the + side on a tie). Outline edges with another corner of the outline on them (T-junctions) are
 /// split there; a part whose side's outline still touches itself is left alone, as are one-sided parts. The result is validated as on
 /// loading; should it not be unfoldable, `mesh` comes back unchanged (report empty). Deterministic.
