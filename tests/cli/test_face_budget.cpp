@@ -216,3 +216,65 @@ TEST_CASE("a model decimated as far as it goes but still below --min-edge on one
   CHECK(job.out.find("give a larger size") == std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("a plate thinner than --flat-below at the sheets' size is cut as one flat sheet, and said so") {
+  // A 200 x 120 x 1 board beside a 60-unit cube: fitted to A4 the board prints well under 2 mm thick.
+  const fs::path dir = scratch_dir("flat-below");
+  const fs::path model = dir / "board.obj";
+  {
+    std::string obj;
+    const double board[3] = {200, 120, 1}, cube[3] = {60, 60, 60};
+    auto box = [&](int index, double x0, const double* size) {
+      char text[1024];
+      const int b = 8 * index + 1;
+      for (int c = 0; c < 8; ++c) {
+        std::snprintf(text, sizeof text, "v %g %g %g\n", x0 + (c & 1) * size[0], ((c >> 1) & 1) * size[1],
+                      ((c >> 2) & 1) * size[2]);
+        obj += text;
+      }
+      // Outward quads of the box with corners c = x + 2y + 4z.
+      const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+      for (const auto& q : quads) {
+        std::snprintf(text, sizeof text, "f %d %d %d %d\n", b + q[0], b + q[1], b + q[2], b + q[3]);
+        obj += text;
+      }
+    };
+    box(0, 0, board);
+    box(1, 300, cube);
+    std::ofstream(model) << obj;
+  }
+  const Job job = run_job(model.string(), "", dir);
+  REQUIRE_MESSAGE(job.code == 0, job.out);
+  CHECK(job.out.find("1 part thinner than 2 mm cut as one flat sheet each (its widest side)") != std::string::npos);
+  CHECK(job.text.find("cut them from card") != std::string::npos);
+  CHECK(job.net["source"]["faces"].get<int>() == 2 + 12);  // the board's top, the cube's twelve
+  // Folded as modelled with --flat-below 0: all 24 faces.
+  const Job folded = run_job(model.string(), "--flat-below 0", dir);
+  REQUIRE(folded.code == 0);
+  CHECK(folded.net["source"]["faces"].get<int>() == 24);
+  CHECK(folded.out.find("thinner than") == std::string::npos);
+  CHECK(run_flowfold("'" + model.string() + "' -o " + (dir / "x.pdf").string() + " --flat-below 80mm").code == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("assimp's regr01, a house of plates, at its defaults: its walls, floors and trusses cut flat") {
+  const std::string path = flowfold::test::fetched_model("assimp-testmodels/root/usr/share/assimp/models/OBJ/regr01.obj");
+  if (path.empty()) {
+    MESSAGE("FLOWFOLD_TEST_MODELS unset: skipped");
+    return;
+  }
+  const fs::path dir = scratch_dir("regr01-flat");
+  const Job job = run_job(path, "", dir);
+  REQUIRE_MESSAGE(job.code == 0, job.out);
+  std::smatch m;
+  REQUIRE_MESSAGE(std::regex_search(job.out, m, std::regex(R"(([0-9]+) parts thinner than 2 mm cut as one flat sheet)")),
+                  job.out);
+  CHECK(std::stoi(m[1]) >= 30);  // 35: walls, floors, doors, boards, the roof trusses
+  // Folded, it had 586 glued edges, 216 without a tab, over 3 pages of sheets.
+  REQUIRE(std::regex_search(job.out, m, std::regex(R"(([0-9]+) of ([0-9]+) glue tab\(s\) left out)")));
+  CHECK(std::stoi(m[1]) <= 40);
+  CHECK(std::stoi(m[2]) <= 120);
+  REQUIRE(std::regex_search(job.out, m, std::regex(R"(\(([0-9]+) pages?, the last the assembly guide\))")));
+  CHECK(std::stoi(m[1]) <= 3);
+  fs::remove_all(dir);
+}
