@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "mesh/topology.h"
 
 namespace flowfold::test {
 
@@ -29,6 +30,21 @@ inline std::vector<std::array<std::array<double, 3>, 3>> canonical_triangles(con
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+/// The faces' total area.
+inline double surface_area(const Mesh& m) {
+  double a = 0;
+  for (const Triangle& t : m.faces) a += face_area(m.positions, t);
+  return a;
+}
+
+/// Edges with one face.
+inline int boundary_edge_count(const Mesh& m) {
+  const Topology topo = build_topology(m.num_vertices(), m.faces);
+  int n = 0;
+  for (const Edge& e : topo.edges) n += e.sides.size() == 1;
+  return n;
 }
 
 /// Six times the signed volume enclosed by the faces (positive when closed and outward).

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mesh/generators.h"
+#include "mesh_test_util.h"
 #include "mesh/generators_more.h"
 #include "mesh/scan_cleanup.h"
 #include "mesh/sub_mesh.h"
@@ -15,18 +16,8 @@ using namespace flowfold;
 
 namespace {
 
-double area_of(const Mesh& m) {
-  double a = 0;
-  for (const Triangle& t : m.faces) a += face_area(m.positions, t);
-  return a;
-}
-
-int boundary_edges(const Mesh& m) {
-  const Topology topo = build_topology(m.num_vertices(), m.faces);
-  int n = 0;
-  for (const Edge& e : topo.edges) n += e.sides.size() == 1;
-  return n;
-}
+double area_of(const Mesh& m) { return test::surface_area(m); }
+int boundary_edges(const Mesh& m) { return test::boundary_edge_count(m); }
 
 // `mesh` without the faces for which `drop` holds.
 template <class Drop>

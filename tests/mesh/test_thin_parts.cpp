@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "mesh/generators.h"
+#include "mesh_test_util.h"
 #include "mesh/generators_more.h"
 #include "mesh/thin_parts.h"
 #include "mesh/topology.h"
@@ -23,18 +24,8 @@ Mesh turned_box(double x, double y, double z) {
   return m;
 }
 
-double area(const Mesh& m) {
-  double a = 0;
-  for (const Triangle& t : m.faces) a += face_area(m.positions, t);
-  return a;
-}
-
-int boundary_edges(const Mesh& m) {
-  const Topology topo = build_topology(m.num_vertices(), m.faces);
-  int n = 0;
-  for (const Edge& e : topo.edges) n += e.sides.size() == 1;
-  return n;
-}
+double area(const Mesh& m) { return test::surface_area(m); }
+int boundary_edges(const Mesh& m) { return test::boundary_edge_count(m); }
 
 // The largest angle (degrees) between two faces' normals.
 double normal_spread(const Mesh& m) {
