@@ -114,10 +114,9 @@ Net segment_piece(const SubMesh& sub, const Topology& sub_topo, const Net& tabu_
   segment.time_limit = options.tabu.time_limit > 0.0 ? std::max(budget, floor) : 0.0;
   if (options.progress) options.progress("segmentation", -1.0, std::to_string(sub.mesh.num_faces()) + " faces");
   CompactSegmentResult r = segment_compact(sub.mesh, sub_topo, restrict_net(tabu_net, sub), segment);
-  notes.push_back(label + "segmented into " + std::to_string(r.net.pieces.size()) + " pieces" +
-                  (r.fallback ? " (greedy split: out of time)"
-                              : " (" + std::to_string(r.regions) + " regions, " + std::to_string(r.splits) +
-                                    " halved, " + std::to_string(r.merges) + " merged)"));
+  notes.push_back(label + "segmented into " + std::to_string(r.net.pieces.size()) + " pieces (" +
+                  std::to_string(r.regions) + " regions, " + std::to_string(r.splits) + " halved, " +
+                  std::to_string(r.merges) + " merged" + (r.fallback ? "; out of time, partly greedy)" : ")"));
   return std::move(r.net);
 }
 
