@@ -6,6 +6,7 @@
 #include "unfold/hard_meshes.h"
 #include "unfold/net_check.h"
 #include "unfold/piece_compactness.h"
+#include "unfold/region_partition.h"
 #include "unfold/segment.h"
 #include "unfold/tabu.h"
 
@@ -73,4 +74,44 @@ TEST_CASE("segment_compact is deterministic for a seed") {
   for (std::size_t k = 0; k < a.net.pieces.size(); ++k) CHECK(a.net.pieces[k].faces == b.net.pieces[k].faces);
   for (int f = 0; f < mesh.num_faces(); ++f)
     for (int k = 0; k < 3; ++k) CHECK(a.net.corners[f][k] == b.net.corners[f][k]);
+}
+
+TEST_CASE("partition_regions: the asked number of connected regions covering every face once, of similar size") {
+  const Mesh mesh = make_bumpy_sphere(3, 0.2, 3.0);  // 1 280 faces, one part
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  std::vector<int> all(mesh.num_faces());
+  for (int f = 0; f < mesh.num_faces(); ++f) all[f] = f;
+  const auto regions = partition_regions(mesh, topo, all, 8);
+  REQUIRE(regions.size() == 8);
+  std::vector<int> region_of(mesh.num_faces(), -1);
+  for (int r = 0; r < 8; ++r)
+    for (int f : regions[r]) {
+      CHECK(region_of[f] == -1);
+      region_of[f] = r;
+    }
+  for (int r : region_of) CHECK(r >= 0);
+  for (int r = 0; r < 8; ++r) {
+    // Connected: a walk over dual edges inside the region from its first face reaches all of it.
+    std::vector<char> seen(mesh.num_faces(), 0);
+    std::vector<int> stack = {regions[r].front()};
+    seen[regions[r].front()] = 1;
+    int reached = 0;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      ++reached;
+      for (int k = 0; k < 3; ++k) {
+        const int g = topo.neighbor[f][k];
+        if (g >= 0 && region_of[g] == r && !seen[g]) {
+          seen[g] = 1;
+          stack.push_back(g);
+        }
+      }
+    }
+    CHECK(reached == static_cast<int>(regions[r].size()));
+    // Farthest-point seeds on an even mesh give cells within a factor of 3 of the mean (160 faces).
+    CHECK(regions[r].size() >= 160 / 3);
+    CHECK(regions[r].size() <= 3 * 160);
+  }
+  CHECK(partition_regions(mesh, topo, all, 8) == regions);  // deterministic
 }
