@@ -1,6 +1,6 @@
 // Segmentation into few compact pieces (issue 20 item 2) against the greedy split, on a real or generated model
 // (a program, not a timed test).
-//   bench_segment MODEL [--tabu S] [--segment S] [--region N] [--seed K]
+//   bench_segment MODEL [--tabu S] [--segment S] [--region N] [--region-iterations I] [--seed K]
 // Unfolds MODEL (or a generated mesh: hand, genus4, spiky) with Tabu (S seconds, default 10), then cuts every
 // piece Tabu left overlapping both ways, the old greedy split (segment_net) and segment_compact (default budget
 // 30 s), and prints per way: pieces, pieces per 500 faces, area-weighted outline / sqrt(area), seconds, and what
@@ -52,7 +52,7 @@ void report(const char* way, const Mesh& mesh, const Topology& topo, const Net& 
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_segment MODEL [--tabu S] [--segment S] [--region N] [--seed K]\n");
+    std::fprintf(stderr, "usage: bench_segment MODEL [--tabu S] [--segment S] [--region N] [--region-iterations I] [--seed K]\n");
     return 2;
   }
   double tabu_seconds = 10.0;
@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--segment")) options.time_limit = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--region")) options.region_faces = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--seed")) options.tabu.seed = std::stoull(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--region-iterations")) options.region_iterations_per_face = options.tight_iterations_per_face = std::atof(argv[i + 1]);
   }
   const Mesh whole = model(argv[1]);
   const Topology whole_topo = build_topology(whole.num_vertices(), whole.faces);

@@ -57,6 +57,8 @@ CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, con
   for (auto& r : partition_regions(mesh, topo, all, count, options.partition)) todo.push_back(std::move(r));
   result.regions = static_cast<int>(todo.size());
 
+  const bool tight = timed && options.time_limit < options.tight_seconds_per_face * static_cast<double>(all.size());
+  const double region_iterations = tight ? options.tight_iterations_per_face : options.region_iterations_per_face;
   TabuOptions tabu = options.tabu;
   tabu.progress = nullptr;
   tabu.start_parent.clear();
@@ -68,7 +70,7 @@ CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, con
     // Out of its time (the merges keep a share), the last resort: the region's start tree split greedily (no Tabu iteration, no halving).
     const bool late = timed && seconds_left() <= options.time_limit * options.merge_share;
     result.fallback |= late;
-    tabu.max_iterations = late ? 1 : std::max<long>(1, static_cast<long>(options.region_iterations_per_face * n));
+    tabu.max_iterations = late ? 1 : std::max<long>(1, static_cast<long>(region_iterations * n));
     tabu.time_limit = timed ? std::max(1e-3, seconds_left()) : 0.0;
     const FaceSetNet r = unfold_face_set(mesh, topo, region, tabu);
     if (r.overlap_free) {

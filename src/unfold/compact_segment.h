@@ -20,6 +20,11 @@ struct CompactSegmentOptions {
   int min_split_faces = 200;
   int max_greedy_overlaps = 8;
   double region_iterations_per_face = 4.0;
+  /// With less than tight_seconds_per_face of time_limit per face, regions get tight_iterations_per_face instead, so
+  /// that more of them are through Tabu before the time is out (45 366-face res3 piece in 30 s: 547 -> 377 pieces;
+  /// at 4 the 10 160-face res4 piece makes 20 pieces, at 2 34: docs/benchmarks.md, session 13).
+  double tight_seconds_per_face = 1e-3;
+  double tight_iterations_per_face = 2.0;
   double merge_iterations_per_face = 10.0;
   int merge_max_faces = 0;                 ///< unions above this are not tried (0: no limit)
   double merge_share = 0.3;                ///< of time_limit kept for merging: regions stop using Tabu before
