@@ -29,7 +29,7 @@ std::vector<int> kept_faces(const Mesh& mesh, const ScanCleanupOptions& o, ScanC
   std::vector<char> debris(n, 0);
   bool any_kept = false;
   for (int c = 0; c < n; ++c) {
-    debris[c] = faces[c] < o.debris_faces && area[c] < o.debris_area * total;
+    debris[c] = is_debris(faces[c], area[c], total, o);
     any_kept |= !debris[c];
   }
   std::vector<int> kept;
@@ -105,6 +105,10 @@ std::string ScanCleanupReport::summary() const {
     s += buf;
   }
   return s;
+}
+
+bool is_debris(int faces, double area, double total_area, const ScanCleanupOptions& options) {
+  return faces < options.debris_faces && area < options.debris_area * total_area;
 }
 
 Mesh clean_scan(const Mesh& mesh, const ScanCleanupOptions& options, ScanCleanupReport& report) {

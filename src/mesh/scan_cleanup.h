@@ -32,6 +32,9 @@ struct ScanCleanupReport {
   std::string summary() const;
 };
 
+/// Whether a component of `faces` faces and `area` (of a mesh of `total_area`) is debris by `options`' rule.
+bool is_debris(int faces, double area, double total_area, const ScanCleanupOptions& options = {});
+
 /// `mesh` (validated) without its debris and with its pinholes closed: a loop of n edges by a fan around a new
 /// vertex at the loop's centroid (one triangle for n = 3), each new face taking the material and UVs of the
 /// face across its loop edge. Loops that pass a vertex twice are left open. Debris is dropped only when some

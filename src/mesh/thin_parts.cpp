@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mesh/scan_cleanup.h"
 #include "mesh/sub_mesh.h"
 #include "mesh/topology.h"
 #include "mesh/validate.h"
@@ -17,9 +18,6 @@ const double kSideCos = std::cos(10.0 * M_PI / 180.0);
 // A side must hold at least this share of the part's area: a plate's is near a half, a square beam's a
 // quarter, a tube's none (no face of it is within 10° of one direction over a sixth of its round).
 constexpr double kSideShare = 0.25;
-// Debris as the scan cleanup counts it (ScanCleanupOptions): fewer faces and less of the area than this.
-constexpr size_t kDebrisFaces = 10;
-constexpr double kDebrisArea = 1e-3;
 // A plate has two sides facing away from each other, of nearly the same area; a wedge or a tetrahedron, however
 // flat its principal axes say it is, has one.
 constexpr double kOppositeShare = 0.8;
@@ -208,7 +206,7 @@ Mesh flatten_thin_parts(const Mesh& mesh, double max_thickness, ThinPartsReport&
           seen[v] = c;
           vertices_of[c].push_back(v);
         }
-  // A scan's thin fragments are its debris, left to the cleanup (scan_cleanup.h): its rule, the same numbers.
+  // A scan's thin fragments are its debris, left to the cleanup (scan_cleanup.h), by its own rule.
   double total_area = 0;
   for (const Triangle& t : mesh.faces) total_area += face_area(mesh.positions, t);
   Mesh work = mesh;  // the sides' T-junctions split
@@ -230,7 +228,7 @@ Mesh flatten_thin_parts(const Mesh& mesh, double max_thickness, ThinPartsReport&
     const bool plus_side = plus_area >= minus_area;
     std::vector<int>& side = plus_side ? plus : minus;
     const double side_area = plus_side ? plus_area : minus_area;
-    const bool debris = faces_of[c].size() < kDebrisFaces && area < kDebrisArea * total_area;
+    const bool debris = is_debris(static_cast<int>(faces_of[c].size()), area, total_area);
     const bool two_sided = std::min(plus_area, minus_area) >= kOppositeShare * side_area;
     const bool flatten = !debris && thin.thickness <= max_thickness && thin.thickness <= kPlateAspect * thin.width &&
                          two_sided && side_area >= kSideShare * area && side.size() < faces_of[c].size() &&
