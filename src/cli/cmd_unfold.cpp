@@ -464,10 +464,10 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     ProgressLine progress(!global.quiet && isatty(STDERR_FILENO));
     options.progress = progress.callback();
     // Walls, floors and rafters a millimetre thick at the sheets' size cannot be folded: each is cut flat.
-    ThinPartsReport thin;
-    const Mesh model = budget_applies ? flatten_for_paper(loaded, args->faces, plan.layout, thin) : loaded;
+    ThinPartsReport thin_parts;
+    const Mesh model = budget_applies ? flatten_for_paper(loaded, args->faces, plan.layout, thin_parts) : loaded;
     Job job{model, *args, options, plan, budget_applies, {}};
-    const std::string flattened = thin_parts_text(thin, args->faces);
+    const std::string flattened = thin_parts_text(thin_parts, args->faces);
     if (!flattened.empty()) job.notes.push_back(flattened + ": cut them from card");
     std::vector<Run> rounds;
     DecimationSource shared;
