@@ -357,7 +357,8 @@ Sheets Layouter::run() {
     sheets_.pieces[i].net_piece = split_.source.empty() ? static_cast<int>(i) : split_.source[i];
     sheets_.pieces[i].part = part_count[sheets_.pieces[i].net_piece]++;
   }
-  // Stage 3, pages (packing.cpp: boxes or outlines, layout/box_packing.h, layout/nesting.h; tiling.cpp).
+  // Stage 3, pages (packing.cpp: boxes or outlines, layout/box_packing.h, layout/nesting.h; pieces larger
+  // than a page tiled, layout/tiling.h).
   place_pieces(pieces);
   // Packed pages hold a piece each at least, so only tiles (checked before they are made) could run away;
   // many pieces at a poster size still meet the same ceiling.

@@ -2,8 +2,8 @@
 // The layout's working state, shared by its source files. The run (layout.cpp) is a chain of stages:
 // split-to-fit (layout/split.h), each piece drawn (drafts.cpp: lines; tab_placement.cpp: glue tabs;
 // edge_labels.cpp: ids and names) and turned onto its box, pages (packing.cpp over the pure packers
-// layout/box_packing.h and layout/nesting.h; tiling.cpp: pieces larger than a page), then the title block and
-// page numbers (layout.cpp). Not part of the module's interface: include layout/layout.h.
+// layout/box_packing.h and layout/nesting.h, and layout/tiling.h for pieces larger than a page), then the title
+// block and page numbers (layout.cpp). Not part of the module's interface: include layout/layout.h.
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -2,9 +2,12 @@
 
 #include "layout/box_packing.h"
 #include "layout/nesting.h"
+#include "layout/option_error.h"
+#include "layout/tiling.h"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace flowfold::layout_detail {
 
@@ -160,6 +163,38 @@ void Layouter::pack(const std::vector<Draft>& pieces, BoxRule rule) {
   }
   std::sort(oversized.begin(), oversized.end());
   for (int i : oversized) tile_piece(pieces[i], i);
+}
+
+void Layouter::tile_piece(const Draft& l, int piece) {
+  const Rect area = area_other_;
+  const double ov = opt_.tile_overlap;
+  const TileGrid grid = plan_tiles(Vec2(l.w, l.h), area, ov);
+  const std::string& name = sheets_.pieces[piece].name;
+  if (!(grid.tiles + static_cast<double>(sheets_.pages.size()) <= opt_.max_pages))
+    throw LayoutLimitError("max_pages", "at this size piece " + (name.empty() ? std::to_string(piece + 1) : name) +
+                                            " would be tiled over " +
+                                            std::to_string(static_cast<long long>(std::min(grid.tiles, 1e18))) +
+                                            " pages, more than the " + std::to_string(opt_.max_pages) +
+                                            " pages flowfold lays out; choose a smaller size");
+  sheets_.pieces[piece].width = grid.width;
+  sheets_.pieces[piece].height = grid.height;
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < grid.nx; ++i) {
+      Page page = new_page();
+      page.tiled = true;
+      page.content = area;
+      Page drawing = new_page();
+      add_piece_to_page(drawing, l, piece, box_pose(l, tile_origin(area, ov, i, j), grid.quarter_turn));
+      copy_window(drawing, area, page);
+      const std::vector<Mark> marks = tile_crop_marks(grid, area, ov, i, j);
+      page.marks.insert(page.marks.end(), marks.begin(), marks.end());
+      sheets_.pieces[piece].pages.push_back(static_cast<int>(sheets_.pages.size()));
+      sheets_.pages.push_back(std::move(page));
+      page_tile_.push_back(Tile{piece, i, j, grid.nx, grid.ny});
+    }
+  sheets_.warnings.push_back("piece " + name + " (" + format_size(grid.width) + " × " + format_size(grid.height) +
+                             " mm) is larger than a page: tiled over " + std::to_string(grid.nx * grid.ny) +
+                             " pages with " + format_size(ov) + " mm overlap");
 }
 
 }  // namespace flowfold::layout_detail
