@@ -18,8 +18,8 @@ struct Span {
   int a, b;  // cells [a, b) of one row
 };
 
-/// A shape turned by `angle`, on the grid: `body` its ink cells, `grown` those grown by the gap (square
-/// neighbourhood of g cells, so two bodies g cells apart are at least g · cell mm apart).
+/// A shape turned by `angle`, on the grid: `body` its ink cells, `grown` the cells nearer than the gap to
+/// them (within g cells), so a body kept off another's grown cells is at least the gap from it.
 struct Raster {
   double angle = 0;
   Vec2 min = Vec2(0, 0);  // of the turned ink: cell (0, 0) starts there
@@ -90,7 +90,7 @@ std::vector<Span> spans_of_row(const uint8_t* row, int w) {
   return out;
 }
 
-Raster rasterise(const NestShape& shape, double angle, double cell, int g) {
+Raster rasterise(const NestShape& shape, double angle, double cell, double gap, int g) {
   Raster r;
   r.angle = angle;
   r.g = g;
@@ -118,24 +118,32 @@ Raster rasterise(const NestShape& shape, double angle, double cell, int g) {
     for (const Span& sp : r.body.back()) r.cells += sp.b - sp.a, r.widest_span = std::max(r.widest_span, sp.b - sp.a);
   }
   r.solid_square = largest_square(bits, r.w, r.h, 1);
-  // Grown: a sliding count over 2g + 1 rows gives the columns inked near each row; their runs widened by g.
-  std::vector<int> column_count(r.w, 0);
+  // Grown: every cell nearer than the gap to a body cell. Cells (dx, dy) apart have points
+  // cell · |((|dx| − 1)+, (|dy| − 1)+)| apart at the least, so row dy takes the body's runs of row j − dy
+  // widened by the largest dx still nearer than the gap: a rounded square, not the whole (2g+1)² square,
+  // which kept pieces up to √2 × the gap apart along diagonals.
+  const double reach = gap / cell;
+  std::vector<int> widen(g + 1, -1);  // per |dy|: how far the runs widen; -1: the row takes nothing
+  for (int d = 0; d <= g; ++d) {
+    const double ry = std::max(d - 1, 0);
+    for (int dx = 0; dx <= g; ++dx) {
+      const double rx = std::max(dx - 1, 0);
+      if (rx * rx + ry * ry < reach * reach) widen[d] = dx;
+    }
+  }
+  std::vector<Span> gathered;
   for (int j = -g; j < r.h + g; ++j) {
-    if (j + g < r.h)
-      for (int i = 0; i < r.w; ++i) column_count[i] += bits[static_cast<size_t>(j + g) * r.w + i];
-    if (j - g - 1 >= 0)
-      for (int i = 0; i < r.w; ++i) column_count[i] -= bits[static_cast<size_t>(j - g - 1) * r.w + i];
+    gathered.clear();
+    for (int dy = -g; dy <= g; ++dy) {
+      const int src = j - dy, wd = widen[std::abs(dy)];
+      if (src < 0 || src >= r.h || wd < 0) continue;
+      for (const Span& sp : r.body[src]) gathered.push_back({sp.a - wd, sp.b + wd});
+    }
+    std::sort(gathered.begin(), gathered.end(), [](const Span& x, const Span& y) { return x.a < y.a; });
     std::vector<Span>& row = r.grown.emplace_back();
-    for (int i = 0; i < r.w;) {
-      if (!column_count[i]) {
-        ++i;
-        continue;
-      }
-      int k = i;
-      while (k < r.w && column_count[k]) ++k;
-      if (!row.empty() && row.back().b >= i - g) row.back().b = k + g;  // runs that meet once widened
-      else row.push_back({i - g, k + g});
-      i = k;
+    for (const Span& sp : gathered) {
+      if (!row.empty() && row.back().b >= sp.a) row.back().b = std::max(row.back().b, sp.b);  // runs that meet
+      else row.push_back(sp);
     }
   }
   return r;
@@ -146,13 +154,16 @@ struct Bin {
   Rect area;
   int W = 0, H = 0;
   std::vector<uint8_t> occupied;
-  std::vector<int> free_run;
+  /// Saturated at 65 535 cells (33 m at 0.5 mm): a longer span is then taken as blocked, never as free.
+  std::vector<uint16_t> free_run;
   std::vector<int> longest_run;  // per row
   long free_cells = 0;
   int rejected_in_a_row = 0;     // shapes that found no spot here since the last one placed
   int free_square = 0;           // side of the largest square of free cells
 
-  Bin(const Rect& a, double cell) : area(a) {
+  double cell = 0;
+
+  Bin(const Rect& a, double c) : area(a), cell(c) {
     W = static_cast<int>(std::floor(a.width() / cell + 1e-9));
     H = static_cast<int>(std::floor(a.height() / cell + 1e-9));
     occupied.assign(static_cast<size_t>(W) * H, 0);
@@ -167,7 +178,7 @@ struct Bin {
     for (int x = W - 1; x >= 0; --x) {
       const size_t k = static_cast<size_t>(y) * W + x;
       run = occupied[k] ? 0 : run + 1;
-      free_run[k] = run;
+      free_run[k] = static_cast<uint16_t>(std::min(run, 65535));
       longest = std::max(longest, run);
     }
     longest_run[y] = longest;
@@ -182,7 +193,7 @@ struct Bin {
       const int k = (hint + n) % rows;
       const int y = cy + k - r.g;
       if (y < 0 || y >= H) continue;
-      const int* run = &free_run[static_cast<size_t>(y) * W];
+      const uint16_t* run = &free_run[static_cast<size_t>(y) * W];
       for (const Span& sp : r.grown[k]) {
         const int a = std::max(0, cx + sp.a), b = std::min(W, cx + sp.b);
         if (a >= b || run[a] >= b - a) continue;
@@ -217,6 +228,89 @@ struct Bin {
   }
 };
 
+/// One greedy pass: the shapes in `order`, each on the first page where it fits, in the turn that reaches
+/// least far down it; turns k · step of the rasters (step 2 over 16 rasters: the 8 eighth turns).
+NestResult nest_in_order(const std::vector<std::vector<Raster>>& rasters, const std::vector<int>& order, int step,
+                         const Bin& empty_first, const Bin& empty_other) {
+  const Rect& first = empty_first.area;
+  const double cell = empty_first.cell;
+  NestResult result;
+  result.placements.resize(rasters.size());
+  std::vector<Bin> bins;
+  bins.reserve(rasters.size() + 1);  // no copies of whole pages as it grows
+  bins.push_back(empty_first);
+  auto fits_empty = [&](const Raster& r) { return r.w <= empty_other.W && r.h <= empty_other.H; };
+  for (const int i : order) {
+    NestPlacement& out = result.placements[i];
+    const std::vector<Raster>& turns = rasters[i];
+    if (turns[0].cells == 0) {  // nothing to draw: anywhere on page 0
+      out = {0, 0, Vec2(first.x0, first.y0)};
+      continue;
+    }
+    int narrowest = INT32_MAX, smallest_square = INT32_MAX;
+    for (size_t k = 0; k < turns.size(); k += step)
+      narrowest = std::min(narrowest, turns[k].widest_span), smallest_square = std::min(smallest_square, turns[k].solid_square);
+    bool placed = false;
+    for (size_t b = 0; b <= bins.size() && !placed; ++b) {
+      const bool fresh = b == bins.size();
+      if (fresh) {
+        // A new page, if the shape fits an empty one in some turn.
+        if (std::none_of(turns.begin(), turns.end(), fits_empty)) break;
+        bins.push_back(empty_other);  // a copy: cheaper than filling a page's runs again
+      }
+      Bin& bin = bins[b];
+      // Quick refusals: a page with less free area, or no free run as long as the shape's widest row in
+      // its narrowest turn, or no free square as large as the shape's solid one, or a page that refused the
+      // last kClosedAfter shapes (it is full: with hundreds of pages, scanning every one for every shape made
+      // a 600-piece layout take minutes).
+      if (bin.rejected_in_a_row >= kClosedAfter || bin.free_cells < turns[0].cells) continue;
+      if (bin.longest_free_run() < narrowest || bin.free_square < smallest_square) continue;
+      std::optional<std::pair<int, int>> best;
+      // The turn that reaches least far down the page, then the leftmost (a triangle turned into the
+      // hypotenuse of the one before, rather than beside it).
+      size_t best_turn = 0;
+      int best_bottom = bin.H;
+      for (size_t k = 0; k < turns.size(); k += step) {
+        const Raster& r = turns[k];
+        const auto spot = bin.find(r, best_bottom);
+        if (!spot) continue;
+        const int bottom = spot->second + r.h;
+        if (!best || bottom < best_bottom || (bottom == best_bottom && spot->first < best->first))
+          best = spot, best_turn = k, best_bottom = bottom;
+      }
+      if (!best) {
+        if (fresh) {  // it fits no page after all: that page is not used
+          bins.pop_back();
+          break;
+        }
+        ++bin.rejected_in_a_row;
+        continue;
+      }
+      bin.rejected_in_a_row = 0;
+      const Raster& r = turns[best_turn];
+      bin.occupy(r, best->first, best->second);
+      out.bin = static_cast<int>(b);
+      out.angle = r.angle;
+      out.offset = Vec2(bin.area.x0 + cell * best->first, bin.area.y0 + cell * best->second) - r.min;
+      placed = true;
+    }
+  }
+  result.bins = static_cast<int>(bins.size());
+  return result;
+}
+
+/// `order` with the shapes that `r` put on its last page moved to the front (in their order): a page left
+/// with little on it holds shapes that came late and found no room; placed first, the others fill in
+/// around them.
+std::vector<int> last_page_first(const std::vector<int>& order, const NestResult& r) {
+  std::vector<int> out;
+  for (const int i : order)
+    if (r.placements[i].bin == r.bins - 1) out.push_back(i);
+  for (const int i : order)
+    if (r.placements[i].bin != r.bins - 1) out.push_back(i);
+  return out;
+}
+
 }  // namespace
 
 NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, const Rect& other,
@@ -227,72 +321,43 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, 
     throw UsageError("nesting: a page area is smaller than one cell");
   const int turns = std::max(1, opt.rotations);
   const int g = static_cast<int>(std::ceil(opt.gap / opt.cell - 1e-9));
-
+  // With the search, rasters for twice the turns: the even ones are the plain turns.
+  const int step = opt.search ? 2 : 1;
   std::vector<std::vector<Raster>> rasters(shapes.size());
   for (size_t i = 0; i < shapes.size(); ++i)
-    for (int k = 0; k < turns; ++k) rasters[i].push_back(rasterise(shapes[i], 2 * kPi * k / turns, opt.cell, g));
-  std::vector<int> order(shapes.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return rasters[a][0].cells > rasters[b][0].cells; });
-
-  NestResult result;
-  result.placements.resize(shapes.size());
-  std::vector<Bin> bins;
-  bins.emplace_back(first, opt.cell);
-  const Bin empty_other(other, opt.cell);
-  auto fits_empty = [&](const Raster& r) { return r.w <= empty_other.W && r.h <= empty_other.H; };
-  for (const int i : order) {
-    NestPlacement& out = result.placements[i];
-    if (rasters[i][0].cells == 0) {  // nothing to draw: anywhere on page 0
-      out = {0, 0, Vec2(first.x0, first.y0)};
-      continue;
-    }
-    bool placed = false;
-    for (size_t b = 0; b <= bins.size() && !placed; ++b) {
-      const bool fresh = b == bins.size();
-      if (fresh) {
-        // A new page, if the shape fits an empty one in some turn.
-        if (std::none_of(rasters[i].begin(), rasters[i].end(), fits_empty)) break;
-        bins.emplace_back(other, opt.cell);
-      }
-      Bin& bin = bins[b];
-      // Quick refusals: a page with less free area, or no free run as long as the shape's widest row in
-      // its narrowest turn, or no free square as large as the shape's solid one, or a page that refused the last kClosedAfter shapes (it is full: with hundreds of
-      // pages, scanning every one for every shape made a 600-piece layout take minutes).
-      if (bin.rejected_in_a_row >= kClosedAfter || bin.free_cells < rasters[i][0].cells) continue;
-      int narrowest = INT32_MAX, smallest_square = INT32_MAX;
-      for (const Raster& r : rasters[i])
-        narrowest = std::min(narrowest, r.widest_span), smallest_square = std::min(smallest_square, r.solid_square);
-      if (bin.longest_free_run() < narrowest || bin.free_square < smallest_square) continue;
-      std::optional<std::pair<int, int>> best;
-      // The turn that reaches least far down the page, then the leftmost (a triangle turned into the
-      // hypotenuse of the one before, rather than beside it).
-      int best_turn = 0, best_bottom = bin.H;
-      for (int k = 0; k < turns; ++k) {
-        const Raster& r = rasters[i][k];
-        const auto spot = bin.find(r, best_bottom);
-        if (!spot) continue;
-        const int bottom = spot->second + r.h;
-        if (!best || bottom < best_bottom || (bottom == best_bottom && spot->first < best->first))
-          best = spot, best_turn = k, best_bottom = bottom;
-      }
-      if (!best) {
-        if (fresh) break;  // it fits no page after all
-        ++bin.rejected_in_a_row;
-        continue;
-      }
-      bin.rejected_in_a_row = 0;
-      const Raster& r = rasters[i][best_turn];
-      bin.occupy(r, best->first, best->second);
-      out.bin = static_cast<int>(b);
-      out.angle = r.angle;
-      out.offset = Vec2(bin.area.x0 + opt.cell * best->first, bin.area.y0 + opt.cell * best->second) - r.min;
-      placed = true;
-    }
+    for (int k = 0; k < turns * step; ++k)
+      rasters[i].push_back(rasterise(shapes[i], 2 * kPi * k / (turns * step), opt.cell, opt.gap, g));
+  auto sorted_by = [&](auto key) {
+    std::vector<int> order(shapes.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) > key(b); });
+    return order;
+  };
+  const std::vector<int> by_ink = sorted_by([&](int i) { return double(rasters[i][0].cells); });
+  const Bin empty_first(first, opt.cell), empty_other(other, opt.cell);
+  NestResult best = nest_in_order(rasters, by_ink, step, empty_first, empty_other);
+  if (!opt.search || best.bins <= 1 || best.bins > opt.search_pages) return best;
+  // The search: twice the turns, other orders (the box's area, the longest side), then the last page's
+  // shapes first, a few rounds from the best of those; the fewest pages win, the first on a tie.
+  std::vector<int> best_order = by_ink;
+  int best_step = step;
+  auto attempt = [&](const std::vector<int>& order, int s) {
+    NestResult r = nest_in_order(rasters, order, s, empty_first, empty_other);
+    const bool better = r.bins < best.bins;
+    if (better) best = r, best_order = order, best_step = s;
+    return r;
+  };
+  attempt(by_ink, 1);
+  attempt(sorted_by([&](int i) { return double(rasters[i][0].w) * rasters[i][0].h; }), step);
+  attempt(sorted_by([&](int i) { return double(std::max(rasters[i][0].w, rasters[i][0].h)); }), step);
+  std::vector<int> order = best_order;
+  NestResult current = best;
+  const int s = best_step;
+  for (int round = 0; round < opt.last_page_rounds; ++round) {
+    order = last_page_first(order, current);
+    current = attempt(order, s);
   }
-  result.bins = static_cast<int>(bins.size());
-  return result;
+  return best;
 }
 
 }  // namespace flowfold

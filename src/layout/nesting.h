@@ -3,7 +3,7 @@
 // another's concavities and free corners. A pure function over shapes (no layout state), raster based: each
 // shape's ink is rasterised conservatively onto a grid of `cell` mm, grown by the gap, and placed
 // bottom-left (lowest reach down the page, then leftmost) on the first page where it fits, in one of
-// `rotations` turns. Largest shapes first. Deterministic.
+// `rotations` turns. Largest shapes first; with `search`, other orders and finer turns too. Deterministic.
 #include <vector>
 
 #include "layout/sheets.h"
@@ -19,6 +19,12 @@ struct NestOptions {
   double gap = 3;      ///< mm kept clear between the ink of two shapes (not from the area's border)
   double cell = 0.5;   ///< raster cell, mm: the ink is grown to whole cells, so gaps come out up to 2 cells wider
   int rotations = 8;   ///< turns tried: k · 360° / rotations, k = 0 .. rotations-1 (at least 1)
+  /// Also nest in twice the turns, in two more orders (box area, longest side) and `last_page_rounds` times
+  /// with the last page's shapes first, keeping the fewest pages (the plain pass on a tie): 7 passes, when
+  /// the plain pass takes 2 to `search_pages` pages.
+  bool search = false;
+  int last_page_rounds = 3;
+  int search_pages = 30;
 };
 
 /// Where a shape went: page point = R(angle) · p + offset (R turns x towards y, which is clockwise as seen

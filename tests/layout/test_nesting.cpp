@@ -161,3 +161,57 @@ TEST_CASE("nesting refuses a cell or gap that makes no sense") {
   CHECK_THROWS(nest_shapes({}, Rect{0, 0, 0.1, 100}, page, {3, 0.5, 8}));
   CHECK(nest_shapes({}, page, page).bins == 1);
 }
+
+TEST_CASE("nesting keeps the gap as a distance, not a square: two squares meet corner to corner diagonally") {
+  // Two 7 mm squares, 4 mm apart, on an 18 mm page: side by side they need 18 mm plus the raster's rounding
+  // either way; corner to corner they are 3 mm apart in x and in y, 4.2 mm apart as the crow flies.
+  NestShape square;
+  square.parts = {rect(0, 0, 7, 7)};
+  const Rect page{0, 0, 18, 18};
+  const NestResult r = nest_shapes({square, square}, page, page, {4, 0.5, 4});
+  check_nesting({square, square}, r, page, page, 4);
+  CHECK(r.bins == 1);
+}
+
+TEST_CASE("nesting's search: never more pages than the plain pass, fewer on some random sets, same rules") {
+  Rng rng(23);
+  auto uniform = [&](double a, double b) { return a + (b - a) * rng.uniform(); };
+  const Rect first{10, 40, 200, 281}, other{10, 10, 200, 281};
+  int fewer = 0, plain_pages = 0, search_pages = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<NestShape> shapes;
+    const int n = 6 + 2 * trial;
+    for (int i = 0; i < n; ++i) {
+      NestShape s;
+      const Vec2 c(uniform(0, 60), uniform(0, 60));
+      const int arms = 2 + static_cast<int>(uniform(0, 3));
+      for (int k = 0; k < arms; ++k) {
+        const double t = uniform(0, 2 * kPi), len = uniform(30, 90);
+        const Vec2 tip = c + len * Vec2(std::cos(t), std::sin(t));
+        const Vec2 side = 12 * Vec2(-std::sin(t), std::cos(t));
+        s.parts.push_back({c - side, tip, c + side});
+      }
+      shapes.push_back(s);
+    }
+    NestOptions opt{3, 0.5, 8};
+    const NestResult plain = nest_shapes(shapes, first, other, opt);
+    opt.search = true;
+    const NestResult searched = nest_shapes(shapes, first, other, opt);
+    CAPTURE(trial);
+    check_nesting(shapes, searched, first, other, opt.gap);
+    CHECK(searched.bins <= plain.bins);
+    fewer += searched.bins < plain.bins;
+    plain_pages += plain.bins, search_pages += searched.bins;
+    // Every page it counts holds a shape.
+    std::vector<int> on_page(searched.bins, 0);
+    for (const NestPlacement& p : searched.placements) ++on_page[p.bin];
+    for (const int k : on_page) CHECK(k > 0);
+    const NestResult again = nest_shapes(shapes, first, other, opt);
+    for (size_t i = 0; i < shapes.size(); ++i) {
+      CHECK(again.placements[i].bin == searched.placements[i].bin);
+      CHECK(again.placements[i].offset == searched.placements[i].offset);
+    }
+  }
+  MESSAGE("pages: plain " << plain_pages << ", search " << search_pages);
+  CHECK(fewer >= 1);
+}
