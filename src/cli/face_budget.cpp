@@ -157,16 +157,24 @@ Mesh flatten_for_paper(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   if (!(o.flat_below > 0) || !(scale > 0)) return mesh;
   Mesh out = flatten_thin_parts(mesh, o.flat_below / scale, report);
   const double flat_scale = expected_scale(out, layout);
-  if (report.parts > 0 && flat_scale > 0 && flat_scale != scale) out = flatten_thin_parts(mesh, o.flat_below / flat_scale, report);
+  if (report.parts + report.shells > 0 && flat_scale > 0 && flat_scale != scale) out = flatten_thin_parts(mesh, o.flat_below / flat_scale, report);
   return out;
 }
 
 std::string thin_parts_text(const ThinPartsReport& report, const FaceBudgetOptions& o) {
-  if (report.parts == 0) return "";
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%d part%s thinner than %.3g mm cut as one flat sheet each (%s widest side)",
-                report.parts, report.parts == 1 ? "" : "s", o.flat_below, report.parts == 1 ? "its" : "their");
-  return buf;
+  std::string out;
+  char buf[200];
+  if (report.parts > 0) {
+    std::snprintf(buf, sizeof buf, "%d part%s thinner than %.3g mm cut as one flat sheet each (%s widest side)",
+                  report.parts, report.parts == 1 ? "" : "s", o.flat_below, report.parts == 1 ? "its" : "their");
+    out = buf;
+  }
+  if (report.shells > 0) {
+    std::snprintf(buf, sizeof buf, "%s%d part%s with walls thinner than %.3g mm made as %s outer skin", out.empty() ? "" : ", ",
+                  report.shells, report.shells == 1 ? "" : "s", o.flat_below, report.shells == 1 ? "its" : "their");
+    out += buf;
+  }
+  return out;
 }
 
 std::string grouped(long n) {

@@ -6,6 +6,7 @@
 
 #include "mesh/scan_cleanup.h"
 #include "mesh/sub_mesh.h"
+#include "mesh/thin_shells.h"
 #include "mesh/topology.h"
 #include "mesh/validate.h"
 
@@ -234,7 +235,15 @@ Mesh flatten_thin_parts(const Mesh& mesh, double max_thickness, ThinPartsReport&
                          two_sided && side_area >= kSideShare * area && side.size() < faces_of[c].size() &&
                          stitch_outline(work, side, kTouching * bounding_box_of(mesh, vertices_of[c]).diagonal());
     if (!flatten) {
-      kept.insert(kept.end(), faces_of[c].begin(), faces_of[c].end());
+      double wall = 0;
+      const std::vector<int> skin = debris ? std::vector<int>{} : outer_skin(mesh, faces_of[c], max_thickness, &wall);
+      const std::vector<int>& keep = skin.empty() ? faces_of[c] : skin;
+      kept.insert(kept.end(), keep.begin(), keep.end());
+      if (!skin.empty()) {
+        ++found.shells;
+        found.faces_removed += static_cast<int>(faces_of[c].size() - skin.size());
+        found.thickest = std::max(found.thickest, wall);
+      }
       continue;
     }
     ++found.parts;
@@ -242,7 +251,7 @@ Mesh flatten_thin_parts(const Mesh& mesh, double max_thickness, ThinPartsReport&
     found.thickest = std::max(found.thickest, thin.thickness);
     kept.insert(kept.end(), side.begin(), side.end());
   }
-  if (found.parts == 0) return mesh;
+  if (found.parts == 0 && found.shells == 0) return mesh;
   std::sort(kept.begin(), kept.end());
   Mesh out = extract_faces(work, kept).mesh;
   // The same safe repairs as on loading (a side may touch itself at a corner).

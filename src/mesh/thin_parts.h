@@ -11,6 +11,7 @@ namespace flowfold {
 
 struct ThinPartsReport {
   int parts = 0;         ///< components printed as their widest side
+  int shells = 0;        ///< thin-walled components printed as their outer skin (thin_shells.h)
   int faces_removed = 0; ///< their other faces (rims and the far side)
   double thickest = 0;   ///< the thickest of them, model units
 };
@@ -21,7 +22,8 @@ struct ThinPartsReport {
 /// side nearly as much, and the part is at most 0.9 times as thick as it is wide (a plate or a flat beam, not a
 /// tube, a wedge or a lump); the side with more area (the + side on a tie). Outline edges with another corner of the outline on them (T-junctions) are
 /// split there; a part whose side's outline still touches itself is left alone, as are one-sided parts. The result is validated as on
-/// loading; should it not be unfoldable, `mesh` comes back unchanged (report empty). Deterministic.
+/// loading; should it not be unfoldable, `mesh` comes back unchanged (report empty). A closed part that is no
+/// plate but thin-walled (a band of walls round a house) keeps only its outer skin (outer_skin). Deterministic.
 Mesh flatten_thin_parts(const Mesh& mesh, double max_thickness, ThinPartsReport& report);
 
 }  // namespace flowfold

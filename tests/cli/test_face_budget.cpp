@@ -257,7 +257,7 @@ TEST_CASE("a plate thinner than --flat-below at the sheets' size is cut as one f
   fs::remove_all(dir);
 }
 
-TEST_CASE("assimp's regr01, a house of plates, at its defaults: its walls, floors and trusses cut flat") {
+TEST_CASE("assimp's regr01, a house of plates, at its defaults: its walls, floors and trusses cut flat, its body as its outer skin") {
   const std::string path = flowfold::test::fetched_model("assimp-testmodels/root/usr/share/assimp/models/OBJ/regr01.obj");
   if (path.empty()) {
     MESSAGE("FLOWFOLD_TEST_MODELS unset: skipped");
@@ -270,11 +270,19 @@ TEST_CASE("assimp's regr01, a house of plates, at its defaults: its walls, floor
   REQUIRE_MESSAGE(std::regex_search(job.out, m, std::regex(R"(([0-9]+) parts thinner than 2 mm cut as one flat sheet)")),
                   job.out);
   CHECK(std::stoi(m[1]) >= 30);  // 35: walls, floors, doors, boards, the roof trusses
-  // Folded, it had 586 glued edges, 216 without a tab, over 3 pages of sheets.
-  REQUIRE(std::regex_search(job.out, m, std::regex(R"(([0-9]+) of ([0-9]+) glue tab\(s\) left out)")));
-  CHECK(std::stoi(m[1]) <= 40);
-  CHECK(std::stoi(m[2]) <= 120);
+  // The house's body (its outer walls round the rooms, with their windows) and two hollow rails are made from one
+  // layer of card each: their outer skin.
+  REQUIRE_MESSAGE(std::regex_search(job.out, m, std::regex(R"(([0-9]+) parts? with walls thinner than 2 mm made as (its|their) outer skin)")),
+                  job.out);
+  CHECK(std::stoi(m[1]) >= 3);
+  // Folded, it had 586 glued edges, 216 without a tab, over 3 pages of sheets; with the plates cut flat 77 and 26
+  // (the body's rims and windows' reveals folded as strips a millimetre wide).
+  int left_out = 0, glued = 0;
+  if (std::regex_search(job.out, m, std::regex(R"(([0-9]+) of ([0-9]+) glue tab\(s\) left out)")))
+    left_out = std::stoi(m[1]), glued = std::stoi(m[2]);
+  CHECK(left_out <= 3);
+  CHECK(glued <= 20);
   REQUIRE(std::regex_search(job.out, m, std::regex(R"(\(([0-9]+) pages?, the last the assembly guide\))")));
-  CHECK(std::stoi(m[1]) <= 3);
+  CHECK(std::stoi(m[1]) <= 2);
   fs::remove_all(dir);
 }
