@@ -437,7 +437,8 @@ Sheets layout_sheets(const Mesh& mesh, const Net& net, const LayoutOptions& opti
     } catch (const LayoutLimitError&) {
       continue;  // more pages than allowed: not better
     }
-    if (cost(s) < cost(best)) best = std::move(s);
+    // On a tie, the fewer pages.
+    if (cost(s) < cost(best) || (cost(s) == cost(best) && s.pages.size() < best.pages.size())) best = std::move(s);
   }
   return best;
 }

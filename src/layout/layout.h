@@ -58,8 +58,9 @@ struct LayoutOptions {
   double tile_overlap = 10;   ///< mm shared by neighbouring tiles of an oversized piece
   SplitStrategy split = SplitStrategy::Compact;  ///< how `Oversize::Split` cuts a piece into parts
   /// `Oversize::Split` on more than one page less than 45 % full: also cut parts of at most 85 % and 70 % of a
-  /// page's width and height, and keep those where pages × 6 + parts is lower (a sprawling part that only
-  /// just fits its page keeps the other parts off it). False: parts of a whole page only (the baseline).
+  /// page's width and height, and keep those where pages × 6 + parts is lower, or as low on fewer pages (a
+  /// sprawling part that only just fits its page keeps the other parts off it). False: parts of a whole page
+  /// only (the baseline).
   bool smaller_parts = true;
   TabMode tabs = TabMode::One;
   double tab_width = 5;       ///< tab height from its edge, mm

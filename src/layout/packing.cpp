@@ -13,7 +13,7 @@ namespace flowfold::layout_detail {
 
 namespace {
 
-constexpr size_t kNestPagesMax = 60;
+constexpr size_t kNestPagesMax = 30;
 
 /// cos and sin of a turn, exact for multiples of a quarter (so quarter turns keep the very same doubles).
 std::pair<double, double> cos_sin(double angle) {
@@ -78,8 +78,9 @@ void Layouter::place_pieces(const std::vector<Draft>& pieces) {
   std::optional<Candidate> best;
   for (const Packing packing : {Packing::Skyline, Packing::Shelf, Packing::Nest}) {
     // Nesting scans every open page for every piece: 600 pieces on 100 pages took 3.7 s against the box
-    // packers' 0.1 s. Beyond kNestPagesMax pages (poster sizes) the boxes are kept; its search (several
-    // passes) runs up to NestOptions::search_pages pages.
+    // packers' 0.1 s. Beyond kNestPagesMax pages (poster sizes) the boxes are kept (at 60, Wuson at 400 mm
+    // nested 40 -> 39 pages in 8.6 s against 0.1 s); its search (7 passes) runs up to
+    // NestOptions::search_pages pages.
     if (packing == Packing::Nest && best->sheets.pages.size() > kNestPagesMax) continue;
     sheets_ = before;
     page_tile_ = tiles_before;
