@@ -500,3 +500,30 @@ TEST_CASE("packing: skyline and shelf place every piece once without overlap; th
   }
   CHECK(pages[Packing::Fewest] == std::min(pages[Packing::Skyline], pages[Packing::Shelf]));
 }
+
+TEST_CASE("packing by outlines in the layout: split parts with tabs and ids nested without overlap, inside the "
+          "margins, every face once, no more pages than the boxes") {
+  // An icosphere at 250 mm is split into parts over several pages, so the nesting's search runs (2-30 pages).
+  const Mesh m = make_icosphere(2);
+  const Net net = tabu_net(m);
+  LayoutOptions o;
+  o.size_mode = SizeMode::Longest;
+  o.size = 250;
+  o.oversize = Oversize::Split;
+  o.smaller_parts = false;  // the same parts for every packer
+  std::map<Packing, size_t> pages;
+  for (Packing packing : {Packing::Skyline, Packing::Shelf, Packing::Nest, Packing::Fewest}) {
+    o.packing = packing;
+    const Sheets s = layout_sheets(m, net, o);
+    CAPTURE(static_cast<int>(packing));
+    check_sheets_valid(s);
+    std::vector<int> seen(m.num_faces(), 0);
+    for (const Page& page : s.pages)
+      for (int f : page.face_mesh) ++seen[f];
+    for (int f = 0; f < m.num_faces(); ++f) CHECK(seen[f] == 1);
+    pages[packing] = s.pages.size();
+  }
+  CHECK(pages[Packing::Skyline] >= 2);
+  CHECK(pages[Packing::Nest] <= std::max(pages[Packing::Skyline], pages[Packing::Shelf]));
+  CHECK(pages[Packing::Fewest] == std::min({pages[Packing::Skyline], pages[Packing::Shelf], pages[Packing::Nest]}));
+}
