@@ -131,6 +131,7 @@ Raster rasterise(const NestShape& shape, double angle, double cell, double gap, 
       if (rx * rx + ry * ry < reach * reach) widen[d] = dx;
     }
   }
+  widen[0] = std::max(widen[0], 0);  // a body's own cells, also without a gap
   std::vector<Span> gathered;
   for (int j = -g; j < r.h + g; ++j) {
     gathered.clear();

@@ -215,3 +215,31 @@ TEST_CASE("nesting's search: never more pages than the plain pass, fewer on some
   MESSAGE("pages: plain " << plain_pages << ", search " << search_pages);
   CHECK(fewer >= 1);
 }
+
+TEST_CASE("nesting without a gap: shapes touch at most, never overlap") {
+  // Twenty 30 × 20 mm rectangles and as many right triangles on 100 × 100 mm pages, gap 0.
+  std::vector<NestShape> shapes;
+  for (int i = 0; i < 20; ++i) {
+    NestShape r, t;
+    r.parts = {rect(0, 0, 30, 20)};
+    t.parts = {{Vec2(0, 0), Vec2(25, 0), Vec2(0, 25)}};
+    shapes.push_back(r);
+    shapes.push_back(t);
+  }
+  const Rect page{0, 0, 100, 100};
+  for (const bool search : {false, true}) {
+    NestOptions opt{0, 0.5, 8};
+    opt.search = search;
+    const NestResult r = nest_shapes(shapes, page, page, opt);
+    CAPTURE(search);
+    check_nesting(shapes, r, page, page, 0);
+    // Overlap, not only distance: no two shapes' parts share interior points.
+    int overlapping = 0;
+    for (size_t i = 0; i < shapes.size(); ++i)
+      for (size_t j = i + 1; j < shapes.size(); ++j)
+        if (r.placements[i].bin == r.placements[j].bin)
+          overlapping += convex_overlap(placed(shapes[i].parts[0], r.placements[i]),
+                                        placed(shapes[j].parts[0], r.placements[j]), 1e-6);
+    CHECK(overlapping == 0);
+  }
+}
