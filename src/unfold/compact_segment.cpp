@@ -91,6 +91,7 @@ CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, con
   merge.tabu = tabu;
   merge.iterations_per_face = options.merge_iterations_per_face;
   merge.max_faces = options.merge_max_faces;
+  merge.small_iterations = options.merge_small_iterations;
   merge.time_limit = timed ? std::max(1e-3, seconds_left()) : 0.0;
   const PieceMergeResult merged = merge_pieces(mesh, topo, out, merge);
   result.merges = merged.merges;

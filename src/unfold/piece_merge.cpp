@@ -97,16 +97,21 @@ PieceMergeResult merge_pieces(const Mesh& mesh, const Topology& topo, Net& net, 
       }
       std::vector<int> faces = a.faces;
       faces.insert(faces.end(), b.faces.begin(), b.faces.end());
-      // A small piece is only hung on as it is, at a few places along the border (no Tabu iteration: where it
-      // overlaps, Tabu rarely finds room quickly); a larger union gets Tabu iterations from the middle hinge.
+      // A small piece is hung on as it is at a few places along the border (no Tabu iteration; most that merge do so
+      // there), then, where it overlaps everywhere, given small_iterations of Tabu from the middle hinge; a larger
+      // union gets Tabu iterations from the middle hinge.
       const bool small = std::min(a.faces.size(), b.faces.size()) <= std::size_t(options.small_faces);
-      const std::size_t tries = small ? std::min<std::size_t>(options.small_hinges, border.hinges.size()) : 1;
+      const std::size_t hinges = small ? std::min<std::size_t>(options.small_hinges, border.hinges.size()) : 1;
+      const std::size_t tries = small && options.small_iterations > 1 ? hinges + 1 : hinges;
       TabuOptions tabu = options.tabu;
-      tabu.max_iterations = small ? 1 : std::max<long>(1, static_cast<long>(options.iterations_per_face * n));
       tabu.progress = nullptr;
       FaceSetNet u;
       for (std::size_t t = 0; t < tries && !u.overlap_free; ++t) {
-        join_trees(net, border.hinges[(2 * t + 1) * border.hinges.size() / (2 * tries)], start_parent, a, b);
+        const std::size_t at = t < hinges ? t : (hinges - 1) / 2;
+        join_trees(net, border.hinges[(2 * at + 1) * border.hinges.size() / (2 * hinges)], start_parent, a, b);
+        tabu.max_iterations = !small ? std::max<long>(1, static_cast<long>(options.iterations_per_face * n))
+                              : t < hinges ? 1
+                                           : options.small_iterations;
         tabu.time_limit = options.time_limit > 0.0 ? std::max(1e-3, seconds_left()) : 0.0;
         ++result.attempts;
         u = unfold_face_set(mesh, topo, faces, tabu, start_parent);

@@ -16,6 +16,9 @@ struct PieceMergeOptions {
   double time_limit = 0.0;                 ///< seconds for all attempts together (<= 0: none)
   int small_faces = 20;                    ///< borders of pieces this small are tried first, without Tabu iterations
   int small_hinges = 4;                    ///< hinges along the border a small piece is tried on
+  /// Where a small piece overlaps at every hinge tried, its union gets this many Tabu iterations from the middle
+  /// one (<= 1: none).
+  long small_iterations = 1;
 };
 
 struct PieceMergeResult {

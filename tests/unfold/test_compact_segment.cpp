@@ -55,8 +55,9 @@ TEST_CASE("segment_compact: overlap-free pieces, every face once, far fewer and 
     for (const NetPiece& p : net.pieces)
       for (int f : p.faces) ++seen[f];
     for (int s : seen) CHECK(s == 1);
-    // The bound: at most a third of the greedy split's pieces (measured: 7 vs 27 on the spiky sphere, 7 vs 66 on the plate).
-    CHECK(3 * net.pieces.size() <= greedy.pieces.size());
+    // The bound: at most a tenth of the greedy split's pieces (measured: 1 vs 27 on the spiky sphere, 2 vs 66 on the
+    // plate; 7 and 7 before small pieces got Tabu iterations, which this bound refuses).
+    CHECK(10 * net.pieces.size() <= greedy.pieces.size());
     // Compactness of the whole cut: total outline / sqrt(total area), not worse than the greedy split's.
     const Compactness c = piece_compactness(mesh, topo, net), g = piece_compactness(mesh, topo, greedy);
     CHECK(c.cut_length <= g.cut_length);
@@ -114,4 +115,26 @@ TEST_CASE("partition_regions: the asked number of connected regions covering eve
     CHECK(regions[r].size() <= 3 * 160);
   }
   CHECK(partition_regions(mesh, topo, all, 8) == regions);  // deterministic
+}
+
+TEST_CASE("segment_compact: small pieces that overlap at every hinge merge with a few Tabu iterations") {
+  // A tiny piece on a crumpled spot overlaps wherever it is hung on as it is; a few hundred Tabu iterations on the
+  // union make room (measured: 7 -> 1 and 7 -> 2 pieces here; the 10 392-face dragon res4 piece with the large
+  // unions' 10 -> 2 iterations per face too: 18 -> 6 pieces, 152 -> 44 s without a time limit).
+  const Mesh meshes[] = {make_spiky_sphere(2, 0.5, 2.0, 7), make_genus4_plate()};
+  for (const Mesh& mesh : meshes) {
+    CAPTURE(mesh.num_faces());
+    const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+    const Net start = failed_net(mesh, topo);
+    CompactSegmentOptions rigid = budgeted();
+    rigid.merge_small_iterations = 1;
+    const CompactSegmentResult before = segment_compact(mesh, topo, start, rigid);
+    const CompactSegmentResult after = segment_compact(mesh, topo, start, budgeted());
+    CAPTURE(before.net.pieces.size());
+    CAPTURE(after.net.pieces.size());
+    CHECK(after.net.pieces.size() < before.net.pieces.size());
+    const NetCheck check = check_net(mesh, topo, after.net);
+    CHECK(check.ok);
+    CHECK(check.overlaps == 0);
+  }
 }
