@@ -1,7 +1,10 @@
 // Segmentation into few compact pieces (issue 20 item 2) against the greedy split, on a real or generated model
 // (a program, not a timed test).
-//   bench_segment MODEL [--tabu S] [--segment S] [--region N] [--region-iterations I] [--seed K]
-// Unfolds MODEL (or a generated mesh: hand, genus4, spiky) with Tabu (S seconds, default 10), then cuts every
+//   bench_segment MODEL [--tabu S] [--tabu-iterations N] [--ml off|sphere|any] [--tabu-only 1] [--segment S]
+//                 [--region N] [--region-iterations I] [--merge-iterations I] [--small-iterations N] [--seed K]
+// Unfolds MODEL (read and repaired as the main job reads it, without the scan clean-up; or a generated mesh: hand,
+// genus4, spiky) with Tabu (S seconds, default 10, or N iterations and no clock: the same net every run; --ml: which
+// pieces take the multilevel start, default fast_tabu_options()'s closed spheres), then cuts every
 // piece Tabu left overlapping both ways, the old greedy split (segment_net) and segment_compact (default budget
 // 30 s), and prints per way: pieces, pieces per 500 faces, area-weighted outline / sqrt(area), seconds, and what
 // the independent net checker says.
@@ -11,7 +14,7 @@
 #include <cstring>
 #include <string>
 
-#include "mesh/load.h"
+#include "mesh/validate.h"
 #include "mesh/sub_mesh.h"
 #include "mesh/topology.h"
 #include "unfold/compact_segment.h"
@@ -31,7 +34,7 @@ Mesh model(const std::string& name) {
   if (name == "hand") return make_hand(2);
   if (name == "genus4") return make_genus4_plate();
   if (name == "spiky") return make_spiky_sphere(4, 0.5, 1.5, 3);
-  return load_mesh(name);
+  return load_valid_mesh(name);  // read and repaired as the main job reads it (no scan clean-up)
 }
 
 void report(const char* way, const Mesh& mesh, const Topology& topo, const Net& net, double seconds) {
@@ -52,27 +55,41 @@ void report(const char* way, const Mesh& mesh, const Topology& topo, const Net& 
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_segment MODEL [--tabu S] [--segment S] [--region N] [--region-iterations I] [--seed K]\n");
+    std::fprintf(stderr, "usage: bench_segment MODEL [--tabu S] [--tabu-iterations N] [--ml off|sphere|any] [--tabu-only 1] "
+                         "[--segment S] [--region N] [--region-iterations I] [--merge-iterations I] [--small-iterations N] [--seed K]\n");
     return 2;
   }
   double tabu_seconds = 10.0;
   CompactSegmentOptions options;
+  long tabu_iterations = 0;             // --tabu-iterations N: Tabu stops after N iterations (no clock), the same net every run
+  bool tabu_only = false;               // --tabu-only 1: no segmentation, Tabu's figures only
+  std::string multilevel = "default";  // --ml off|sphere|any: which pieces take the multilevel start
   for (int i = 2; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--tabu")) tabu_seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--segment")) options.time_limit = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--region")) options.region_faces = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--seed")) options.tabu.seed = std::stoull(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--ml")) multilevel = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--small-iterations")) options.merge_small_iterations = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--tabu-iterations")) tabu_iterations = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--merge-iterations")) options.merge_iterations_per_face = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--tabu-only")) tabu_only = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--region-iterations")) options.region_iterations_per_face = options.tight_iterations_per_face = std::atof(argv[i + 1]);
   }
   const Mesh whole = model(argv[1]);
   const Topology whole_topo = build_topology(whole.num_vertices(), whole.faces);
   TabuOptions tabu = fast_tabu_options();
   tabu.seed = options.tabu.seed;
-  tabu.time_limit = tabu_seconds;
+  tabu.time_limit = tabu_iterations > 0 ? 0.0 : tabu_seconds;
+  tabu.max_iterations = tabu_iterations;
+  if (multilevel == "off") tabu.multilevel_min_faces = 0;
+  if (multilevel == "sphere") tabu.multilevel_any_topology = false;
+  if (multilevel == "any") tabu.multilevel_any_topology = true;
   const double t0 = now();
   const TabuResult r = tabu_unfold(whole, whole_topo, tabu);
-  std::printf("%s: %d faces, %zu pieces, Tabu %.1f s, %d overlaps left\n", argv[1], whole.num_faces(),
-              r.net.pieces.size(), now() - t0, r.overlaps);
+  std::printf("%s: %d faces, %zu pieces, Tabu %.1f s (%ld iterations, start %d overlaps%s), %d overlaps left\n",
+              argv[1], whole.num_faces(), r.net.pieces.size(), now() - t0, r.iterations, r.initial_overlaps,
+              r.multilevel ? ", multilevel" : "", r.overlaps);
   for (std::size_t k = 0; k < r.net.pieces.size(); ++k) {
     if (r.piece_overlaps[k] == 0) continue;
     const SubMesh sub = extract_faces(whole, r.net.pieces[k].faces);
@@ -91,6 +108,7 @@ int main(int argc, char** argv) {
     p.root = p.faces.front();
     piece.pieces.push_back(p);
     std::printf(" piece %zu: %d faces, %d overlaps\n", k + 1, sub.mesh.num_faces(), r.piece_overlaps[k]);
+    if (tabu_only) continue;
     double t = now();
     const Net greedy = segment_net(sub.mesh, topo, piece);
     report("greedy", sub.mesh, topo, greedy, now() - t);

@@ -223,8 +223,8 @@ class Solver {
     if (opt_.multilevel_min_faces <= 0) return false;
     std::vector<int> suited;
     for (size_t c = 0; c < comp_faces_.size(); ++c)
-      if (static_cast<long>(comp_faces_[c].size()) >= opt_.multilevel_min_faces && piece_counts_[c].euler() == 2 &&
-          piece_count_[c] > 0)
+      if (static_cast<long>(comp_faces_[c].size()) >= opt_.multilevel_min_faces &&
+          (opt_.multilevel_any_topology || piece_counts_[c].euler() == 2) && piece_count_[c] > 0)
         suited.push_back(static_cast<int>(c));
     TabuOptions coarse = opt_;
     coarse.start_parent.clear();

@@ -37,6 +37,9 @@ struct TabuOptions {
   /// this many faces, and that Steepest Edge does not unfold, takes the multilevel start's tree
   /// (unfold/multilevel_start.h; the coarse levels share a quarter of time_limit). 0 = off.
   long multilevel_min_faces = 0;
+  /// With multilevel_min_faces: pieces of any topology (open, many boundaries, genus > 0) take the multilevel
+  /// start too, not only closed spheres.
+  bool multilevel_any_topology = false;
   /// Start from this tree instead (parent per face, a dual forest), e.g. the previous step's net.
   std::vector<int> start_parent;
   /// Our additions to the paper's Tabu (all off = plain Tabu as the paper describes it):
