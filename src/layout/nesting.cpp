@@ -230,9 +230,11 @@ struct Bin {
 };
 
 /// One greedy pass: the shapes in `order`, each on the first page where it fits, in the turn that reaches
-/// least far down it; turns k · step of the rasters (step 2 over 16 rasters: the 8 eighth turns).
-NestResult nest_in_order(const std::vector<std::vector<Raster>>& rasters, const std::vector<int>& order, int step,
-                         const Bin& empty_first, const Bin& empty_other) {
+/// least far down it; turns k · step of the rasters (step 2 over 16 rasters: the 8 eighth turns). A pass
+/// that would open more than `max_bins` pages stops there and returns nullopt (it cannot win).
+std::optional<NestResult> nest_in_order(const std::vector<std::vector<Raster>>& rasters, const std::vector<int>& order,
+                                        int step, const Bin& empty_first, const Bin& empty_other,
+                                        int max_bins = INT32_MAX) {
   const Rect& first = empty_first.area;
   const double cell = empty_first.cell;
   NestResult result;
@@ -257,6 +259,7 @@ NestResult nest_in_order(const std::vector<std::vector<Raster>>& rasters, const 
       if (fresh) {
         // A new page, if the shape fits an empty one in some turn.
         if (std::none_of(turns.begin(), turns.end(), fits_empty)) break;
+        if (static_cast<int>(bins.size()) >= max_bins) return std::nullopt;
         bins.push_back(empty_other);  // a copy: cheaper than filling a page's runs again
       }
       Bin& bin = bins[b];
@@ -336,27 +339,27 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, 
   };
   const std::vector<int> by_ink = sorted_by([&](int i) { return double(rasters[i][0].cells); });
   const Bin empty_first(first, opt.cell), empty_other(other, opt.cell);
-  NestResult best = nest_in_order(rasters, by_ink, step, empty_first, empty_other);
+  NestResult best = *nest_in_order(rasters, by_ink, step, empty_first, empty_other);
   if (!opt.search || best.bins <= 1 || best.bins > opt.search_pages) return best;
   // The search: twice the turns, other orders (the box's area, the longest side), then the last page's
   // shapes first, a few rounds from the best of those; the fewest pages win, the first on a tie.
   std::vector<int> best_order = by_ink;
   int best_step = step;
+  // The first three only count when they win: a pass stops as soon as it needs as many pages as the best.
   auto attempt = [&](const std::vector<int>& order, int s) {
-    NestResult r = nest_in_order(rasters, order, s, empty_first, empty_other);
-    const bool better = r.bins < best.bins;
-    if (better) best = r, best_order = order, best_step = s;
-    return r;
+    if (auto r = nest_in_order(rasters, order, s, empty_first, empty_other, best.bins - 1))
+      best = std::move(*r), best_order = order, best_step = s;
   };
   attempt(by_ink, 1);
   attempt(sorted_by([&](int i) { return double(rasters[i][0].w) * rasters[i][0].h; }), step);
   attempt(sorted_by([&](int i) { return double(std::max(rasters[i][0].w, rasters[i][0].h)); }), step);
+  // The rounds each start from the whole of the round before.
   std::vector<int> order = best_order;
   NestResult current = best;
-  const int s = best_step;
   for (int round = 0; round < opt.last_page_rounds; ++round) {
     order = last_page_first(order, current);
-    current = attempt(order, s);
+    current = *nest_in_order(rasters, order, best_step, empty_first, empty_other);
+    if (current.bins < best.bins) best = current;
   }
   return best;
 }
