@@ -197,3 +197,21 @@ TEST_CASE("the multilevel start on a scanned model: the Stanford bunny (when FLO
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);  // one closed sphere of 3 674 faces
   solved_with_multilevel(mesh, topo, 3000, 40000);
 }
+
+TEST_CASE("multilevel_any_topology: a closed genus-4 piece takes the multilevel start, and the net is verified") {
+  const Mesh mesh = make_genus4_plate();  // 1 028 faces, Euler characteristic -6
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  TabuOptions opt = counted_options(20000);
+  opt.multilevel_min_faces = 1000;
+  const TabuResult spheres_only = tabu_unfold(mesh, topo, opt);
+  CHECK_FALSE(spheres_only.multilevel);  // the default rule: closed spheres only
+  opt.multilevel_any_topology = true;
+  const TabuResult r = tabu_unfold(mesh, topo, opt);
+  CHECK(r.multilevel);
+  CHECK(r.overlap_free);
+  const NetCheck check = check_net(mesh, topo, r.net);
+  CHECK(check.ok);
+  CHECK(check.overlaps == 0);
+  const TabuResult again = tabu_unfold(mesh, topo, opt);  // deterministic on an iteration budget
+  CHECK(again.net.parent == r.net.parent);
+}
