@@ -25,6 +25,7 @@
 #include "mesh/validate.h"
 #include "unfold/cut_figures.h"
 #include "unfold/net_json.h"
+#include "unfold/slit_split.h"
 #include "core/output_paths.h"
 
 namespace flowfold::cli {
@@ -284,6 +285,29 @@ void lay_out(Run& run, const SheetPlan& plan, const LayoutCliOptions& layout, do
                               approximation_deviation(run.mesh, run.result));
 }
 
+// Where the chosen run's tabs were left out on slits, parts its net there (unfold/slit_split.h) and lays it
+// out again, so that each side gets its tab; kept when fewer tabs are left out on no more pages. Once, on the run the job
+// writes (every round doing it cost res3 at 150 mm 43 s of nesting). Not while fitting to the page: smaller
+// pieces fit at a larger scale, which asked the rounds for more faces and more slits (the bunny went from 1
+// piece on 2 pages to 118 on 13).
+void part_slits(Run& run, const SheetPlan& plan, const LayoutCliOptions& layout, double min_edge) {
+  if (!layout.split_slits() || run.sheets.slits.empty() || plan.layout.size_mode == SizeMode::Fit) return;
+  const Net before = run.result.net;
+  const Sheets taped = run.sheets;
+  const int added = split_at_slits(run.result.net, run.mesh, run.sheets.slits);
+  if (added == 0) return;
+  lay_out(run, plan, layout, min_edge);
+  // A part may land where it crowds another's tabs; more pieces may take another page (shrunk to one page, the
+  // icosphere at 400 mm went from 2 sheets to 3).
+  if (run.sheets.tabs_dropped >= taped.tabs_dropped || run.sheets.pages.size() > taped.pages.size()) {
+    run.result.net = before;
+    run.sheets = taped;
+    return;
+  }
+  run.sheets.warnings.push_back("cut " + std::to_string(added) + " slit(s) open into " + std::to_string(added) +
+                                " more piece(s), so that both sides get a tab (--slits tape keeps them whole)");
+}
+
 Run run_once(const Job& job, DecimationSource& shared, const RoundRequest& request,
              const std::function<bool(const Mesh&)>& worth_unfolding = {}) {
   Run run;
@@ -433,6 +457,10 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
                   "Cutting sheets, by extension: .pdf (every page in one file), .svg (one file per page), .png (one "
                   "file per page, at --dpi); for cutters .dxf, .plt (HPGL), and .svg with a cutter --profile");
   cmd->add_option("--net-json", args->net_json, "Write the net as flowfold-net JSON to this file");
+  cmd->add_option("--slits", args->layout.slits,
+                  "Where a cut ends in a slit too narrow for a glue tab: split (cut the piece open there into two, "
+                  "each side with its tab; the default) or tape (keep the piece whole, join the slit edge to edge)")
+      ->check(CLI::IsMember({"split", "tape"}));
   cmd->add_option("--approx-mesh", args->approx_mesh, "Write the shape that was unfolded (the approximation) as OBJ");
   cmd->add_option("--weld-tolerance", args->weld_tolerance,
                   "Weld corners closer than this, relative to the bounding-box diagonal")
@@ -514,6 +542,7 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     SheetPlan used = plan;
     if (budget_applies && args->faces.faces == "auto" && plan.layout.size_mode == SizeMode::Fit)
       used = enlarge_to_min_edge(run, plan, args->layout, args->faces.min_edge);
+    if (!args->out.empty() && !run.result.net.parent.empty()) part_slits(run, used, args->layout, args->faces.min_edge);
     progress.clear();
     const Mesh& mesh = run.mesh;
     const UnfoldOutcome& result = run.result;

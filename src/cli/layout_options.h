@@ -33,6 +33,10 @@ struct LayoutCliOptions {
   std::string title;         ///< empty = the model file's name without folder and extension
   std::string guide;         ///< none|page|pieces; empty = page for a print (.pdf, .svg, .png), none for cutter files
   bool quiet = false;        ///< no warnings on stderr
+  /// The main job only (a saved net is laid out as it is): slits whose tabs find no room are cut open into
+  /// two pieces (split), or left to be taped (tape). `--slits`.
+  std::string slits = "split";
+  bool split_slits() const { return slits == "split"; }
 };
 
 /// Adds the options above to `cmd`, writing into `o` (which must outlive parsing). Lengths take units

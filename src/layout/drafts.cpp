@@ -53,6 +53,7 @@ std::vector<Draft> Layouter::build_drafts(double scale_mm) {
   TabResult tabs = place_tabs({opt_, mesh_.faces, positions_, glued_, piece_of_}, s, grids, tab_grids);
   sheets_.tabs_dropped = tabs.dropped;
   sheets_.tabs_dropped_slits = tabs.dropped_slits;
+  sheets_.slits = tabs.slits;
   sheets_.tabs_shrunk = tabs.shrunk;
   sheets_.tabs_narrowed = tabs.narrowed;
   if (tabs.warning) sheets_.warnings.push_back(*tabs.warning);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "unfold/slit_split.h"
 
 namespace flowfold {
 
@@ -107,6 +108,7 @@ struct Sheets {
   int tabs_shrunk = 0;               ///< tabs placed lower than the requested tab width to keep clear
   int tabs_dropped = 0;              ///< tabs that could not be placed without overlap (id still printed)
   int tabs_dropped_slits = 0;        ///< of those, on slits: both sides of the cut meet at one corner on the sheet
+  std::vector<SlitApex> slits;       ///< those slits: their sides' faces and apex (unfold/slit_split.h parts them)
   int tabs_narrowed = 0;             ///< of the placed tabs, those on only part of their edge (to keep clear)
   double min_font = 6;               ///< pt: the floor of edge ids (LayoutOptions::min_font)
   int ids_on_tabs = 0, ids_in_faces = 0;  ///< edge ids placed at or above the floor, on a tab / in a face

@@ -181,7 +181,16 @@ TabResult place_tabs(const TabInput& in, double s, const std::vector<PolygonGrid
     if (in.piece_of[ge.sides[0].front().face] != in.piece_of[ge.sides[1].front().face]) continue;
     const Vec2 a = ge.base[0][0] * s, b = ge.base[0][1] * s, c = ge.base[1][0] * s, d = ge.base[1][1] * s;
     const double tol = 1e-6 * std::max(1.0, (b - a).norm());
-    slits += (a - d).norm() <= tol || (b - c).norm() <= tol;
+    // Side 0 runs a -> b, side 1 c -> d (the other way along the edge): the apex is where a meets d or b meets c.
+    const EdgeSide first0 = ge.sides[0].front(), last0 = ge.sides[0].back();
+    const EdgeSide first1 = ge.sides[1].front(), last1 = ge.sides[1].back();
+    if ((a - d).norm() <= tol)
+      result.slits.push_back({first0.face, last1.face, in.faces[first0.face][first0.k]});
+    else if ((b - c).norm() <= tol)
+      result.slits.push_back({last0.face, first1.face, in.faces[last0.face][(last0.k + 1) % 3]});
+    else
+      continue;
+    ++slits;
   }
   result.dropped_slits = slits;
   if (!dropped.empty()) {

@@ -37,6 +37,7 @@ struct TabResult {
   TabPlan plan;
   int dropped = 0;        ///< tabs that found no room (Sheets::tabs_dropped)
   int dropped_slits = 0;  ///< of those, on slits (Sheets::tabs_dropped_slits)
+  std::vector<SlitApex> slits;  ///< those slits, in the order of their glued edges' ids (Sheets::slits)
   int shrunk = 0;         ///< placed lower or steeper than asked (Sheets::tabs_shrunk)
   int narrowed = 0;       ///< placed on part of their edge (Sheets::tabs_narrowed)
   std::optional<std::string> warning;  ///< which were left out and why, for Sheets::warnings

@@ -286,3 +286,35 @@ TEST_CASE("assimp's regr01, a house of plates, at its defaults: its walls, floor
   CHECK(std::stoi(m[1]) <= 2);
   fs::remove_all(dir);
 }
+
+TEST_CASE("at an explicit size, slits too narrow for a tab are cut open so both sides get theirs") {
+  const std::string path = flowfold::test::fetched_model("bunny/bunny.obj");
+  if (path.empty()) {
+    MESSAGE("FLOWFOLD_TEST_MODELS unset: skipped");
+    return;
+  }
+  const fs::path dir = scratch_dir("slits");
+  auto left_out = [](const std::string& out, int& glued) {
+    std::smatch m;
+    glued = 0;
+    if (!std::regex_search(out, m, std::regex(R"(([0-9]+) of ([0-9]+) glue tab\(s\) left out)"))) return 0;
+    glued = std::stoi(m[2]);
+    return std::stoi(m[1]);
+  };
+  const Job taped = run_job(path, "--faces 800 --height 120mm --slits tape", dir);
+  REQUIRE_MESSAGE(taped.code == 0, taped.out);
+  const Job split = run_job(path, "--faces 800 --height 120mm", dir);
+  REQUIRE_MESSAGE(split.code == 0, split.out);
+  int glued_taped = 0, glued_split = 0;
+  const int dropped_taped = left_out(taped.out, glued_taped), dropped_split = left_out(split.out, glued_split);
+  // Taped: 16 of 403 left out, 1 piece; cut open: 1 of 417, 15 pieces.
+  CHECK(dropped_taped >= 8);
+  CHECK(dropped_split * 4 <= dropped_taped);
+  CHECK(dropped_split <= 0.02 * glued_split);
+  std::smatch m;
+  REQUIRE_MESSAGE(std::regex_search(split.out, m, std::regex(R"(cut ([0-9]+) slit\(s\) open into ([0-9]+) more piece)")), split.out);
+  REQUIRE(std::regex_search(split.out, m, std::regex(R"(: 800 faces, ([0-9]+) pieces?, 0 overlaps left)")));
+  CHECK(std::stoi(m[1]) > 1);
+  CHECK(taped.out.find(": 800 faces, 1 piece, 0 overlaps left") != std::string::npos);
+  fs::remove_all(dir);
+}
