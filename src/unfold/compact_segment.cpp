@@ -91,7 +91,9 @@ CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, con
   merge.tabu = tabu;
   merge.iterations_per_face = options.merge_iterations_per_face;
   merge.max_faces = options.merge_max_faces;
-  merge.small_iterations = options.merge_small_iterations;
+  // Under a tight budget (hundreds of small pieces, res3) the small pieces' Tabu iterations cost more merges than
+  // they win: 866 -> 979 pieces on res3's 46 107-face piece in 30 s (docs/benchmarks.md, session 14).
+  merge.small_iterations = tight ? 1 : options.merge_small_iterations;
   merge.time_limit = timed ? std::max(1e-3, seconds_left()) : 0.0;
   const PieceMergeResult merged = merge_pieces(mesh, topo, out, merge);
   result.merges = merged.merges;

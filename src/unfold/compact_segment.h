@@ -26,7 +26,7 @@ struct CompactSegmentOptions {
   double tight_seconds_per_face = 1e-3;
   double tight_iterations_per_face = 2.0;
   double merge_iterations_per_face = 2.0;  ///< PieceMergeOptions::iterations_per_face
-  long merge_small_iterations = 300;       ///< PieceMergeOptions::small_iterations
+  long merge_small_iterations = 300;       ///< PieceMergeOptions::small_iterations (1 under a tight budget)
   int merge_max_faces = 0;                 ///< unions above this are not tried (0: no limit)
   double merge_share = 0.3;                ///< of time_limit kept for merging: regions stop using Tabu before
   double time_limit = 30.0;                ///< seconds for everything (<= 0: none); merging stops when spent
