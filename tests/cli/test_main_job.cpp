@@ -202,11 +202,8 @@ TEST_CASE("a non-manifold edge is split, not refused: three sheets on one edge p
 }
 
 TEST_CASE("assimp's regr01.obj (needle faces) draws nothing far off its A4 pages (when FLOWFOLD_TEST_MODELS is set)") {
-  const std::string model = fetched_model("assimp-testmodels/root/usr/share/assimp/models/OBJ/regr01.obj");
-  if (model.empty()) {
-    MESSAGE("FLOWFOLD_TEST_MODELS (assimp's regr01.obj) missing: skipped");
-    return;
-  }
+  const std::string model = flowfold::test::fetched_model_or_skip("assimp-testmodels/root/usr/share/assimp/models/OBJ/regr01.obj");
+  if (model.empty()) return;
   const fs::path dir = scratch_dir("regr01");
   const auto r = run_flowfold("'" + model + "' -o " + (dir / "r.svg").string() +
                               " --exact --max-iterations 300 --tabs none --quiet");  // 4 s under ASan
@@ -231,11 +228,8 @@ TEST_CASE("assimp's regr01.obj (needle faces) draws nothing far off its A4 pages
 }
 
 TEST_CASE("assimp's Wuson.off: every one of its 54 pieces unfolds overlap-free (when FLOWFOLD_TEST_MODELS is set)") {
-  const std::string model = fetched_model("assimp-testmodels/root/usr/share/assimp/models/OFF/Wuson.off");
-  if (model.empty()) {
-    MESSAGE("FLOWFOLD_TEST_MODELS (assimp's Wuson.off) missing: skipped");
-    return;
-  }
+  const std::string model = flowfold::test::fetched_model_or_skip("assimp-testmodels/root/usr/share/assimp/models/OFF/Wuson.off");
+  if (model.empty()) return;
   // One 56-face open piece used to stay at 9 overlaps until the stall rule gave up on it; a restart of the
   // pieces that still overlap (restart_factor) unfolds it. An iteration budget, so the run is the same anywhere.
   const fs::path dir = scratch_dir("wuson");

@@ -8,4 +8,8 @@ namespace flowfold::test {
 /// `relative` under FLOWFOLD_TEST_MODELS, or "" when that is unset or lacks the file.
 std::string fetched_model(const std::string& relative);
 
+/// fetched_model, with a doctest MESSAGE naming the file when it is missing (the case then skips itself:
+/// `if (path.empty()) return;`).
+std::string fetched_model_or_skip(const std::string& relative);
+
 }  // namespace flowfold::test
