@@ -5,36 +5,20 @@
 # differ from the one flowfold reads: docs/benchmarks.md says by how much). All mesh objects are joined into one,
 # then unfolded with the add-on's defaults (its greedy islands: no page, no export). Prints one line:
 # "faces F islands N seconds S" (or "failed: REASON").
+import os
 import sys
 import time
 
-import addon_utils
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_common import import_joined, unfold_all  # noqa: E402
+
 model = sys.argv[sys.argv.index("--") + 1]
-addon_utils.enable("io_export_paper_model", default_set=True)
-bpy.ops.object.select_all(action="SELECT")
-bpy.ops.object.delete()
-lower = model.lower()
-if lower.endswith(".ply"):
-    bpy.ops.import_mesh.ply(filepath=model)
-elif lower.endswith(".stl"):
-    bpy.ops.import_mesh.stl(filepath=model)
-elif lower.endswith(".glb") or lower.endswith(".gltf"):
-    bpy.ops.import_scene.gltf(filepath=model)
-elif hasattr(bpy.ops.wm, "obj_import"):
-    bpy.ops.wm.obj_import(filepath=model)
-else:
-    bpy.ops.import_scene.obj(filepath=model)
-meshes = [o for o in bpy.context.scene.objects if o.type == "MESH"]
-bpy.ops.object.select_all(action="DESELECT")
-for o in meshes:
-    o.select_set(True)
-bpy.context.view_layer.objects.active = meshes[0]
-if len(meshes) > 1:
-    bpy.ops.object.join()
-obj = bpy.context.view_layer.objects.active
-bpy.ops.object.transform_apply(location=True, rotation=True, scale=True)
+obj = import_joined(model)
+if obj is None:
+    print("failed: no mesh imported")
+    sys.exit(0)
 # The add-on refuses faces under 1e-6 square units: scaled so that the model is 1 000 units across.
 extent = max(obj.dimensions)
 obj.scale = (1000.0 / extent,) * 3
@@ -46,10 +30,7 @@ bpy.ops.object.mode_set(mode="OBJECT")
 faces = len(obj.data.polygons)
 start = time.time()
 try:
-    bpy.ops.object.mode_set(mode="EDIT")
-    bpy.ops.mesh.select_all(action="SELECT")
-    bpy.ops.mesh.unfold()
-    bpy.ops.object.mode_set(mode="OBJECT")
+    unfold_all()
     print("faces %d islands %d seconds %.2f" % (faces, len(obj.data.paper_island_list), time.time() - start))
 except Exception as e:
     print("failed: %s" % str(e).splitlines()[0])

@@ -19,41 +19,20 @@ import os
 import sys
 import time
 
-import addon_utils
 import bmesh
 import bpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_common import import_joined  # noqa: E402
 
 FLAT_DEGREES = 0.5  # a cut is flat when its two faces bend less than this (flowfold's flat-face tolerance)
 
 argv = sys.argv[sys.argv.index("--") + 1:]
 model = argv[0]
-addon_utils.enable("io_export_paper_model", default_set=True)
-bpy.ops.object.select_all(action="SELECT")
-bpy.ops.object.delete()
-ext = os.path.splitext(model)[1].lower()
-if ext == ".obj":
-    bpy.ops.wm.obj_import(filepath=model)
-elif ext == ".stl":
-    bpy.ops.import_mesh.stl(filepath=model)
-elif ext in (".glb", ".gltf"):
-    bpy.ops.import_scene.gltf(filepath=model, merge_vertices=True)
-elif ext == ".ply":
-    bpy.ops.import_mesh.ply(filepath=model)
-else:
-    print("failed: no importer for %s" % ext)
-    sys.exit(0)
-meshes = [o for o in bpy.context.scene.objects if o.type == "MESH"]
-if not meshes:
+obj = import_joined(model, gltf_merge_vertices=True)
+if obj is None:
     print("failed: no mesh imported")
     sys.exit(0)
-bpy.ops.object.select_all(action="DESELECT")
-for o in meshes:
-    o.select_set(True)
-bpy.context.view_layer.objects.active = meshes[0]
-if len(meshes) > 1:
-    bpy.ops.object.join()
-obj = bpy.context.view_layer.objects.active
-bpy.ops.object.transform_apply(location=True, rotation=True, scale=True)
 
 # Units of the file: the importers may scale (glTF is in metres, as its file); measure there, then scale up.
 xs = [v.co for v in obj.data.vertices]
