@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "mesh/sub_mesh.h"
 #include "mesh/topology.h"
 
 namespace flowfold {
@@ -146,20 +147,10 @@ double median_wall_thickness(const std::vector<LocalFace>& local, const std::vec
   return walls.empty() ? 0.0 : walls.back().first;
 }
 
-// Each face's neighbours across the part's edges (-1 on a boundary), over the part's own vertex numbering.
+// Each face's neighbours across the part's edges (-1 on a boundary), in the order of `faces` (increasing).
 std::vector<std::array<int, 3>> part_neighbours(const Mesh& mesh, const std::vector<int>& faces) {
-  std::vector<int> vertices;
-  for (int f : faces) vertices.insert(vertices.end(), mesh.faces[f].begin(), mesh.faces[f].end());
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  std::vector<Triangle> renumbered;
-  for (int f : faces) {
-    Triangle t;
-    for (int k = 0; k < 3; ++k)
-      t[k] = static_cast<int>(std::lower_bound(vertices.begin(), vertices.end(), mesh.faces[f][k]) - vertices.begin());
-    renumbered.push_back(t);
-  }
-  return build_topology(static_cast<int>(vertices.size()), renumbered).neighbor;
+  const Mesh part = extract_faces(mesh, faces).mesh;
+  return build_topology(part.num_vertices(), part.faces).neighbor;
 }
 
 }  // namespace

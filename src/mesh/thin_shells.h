@@ -9,8 +9,8 @@
 
 namespace flowfold {
 
-/// The faces of a thin-walled part to keep: its outer skin. `faces` is one consistently oriented component of
-/// `mesh` (closed, or open only where a non-manifold edge was split; its signed volume says which way is in).
+/// The faces of a thin-walled part to keep: its outer skin. `faces` (in increasing order) is one consistently
+/// oriented component of `mesh` (closed, or open only where a non-manifold edge was split; its signed volume says which way is in).
 /// - A face is a wall face when the ray from its centroid into the part meets a face facing back (within 30°)
 ///   no farther than `max_thickness` nor than 1.5 × the wall's area-weighted median thickness (a window's reveal,
 ///   crossed lengthwise to the next window, is no wall). Wall faces hold at least 75 % of the part's area.

@@ -44,17 +44,17 @@ int split_at_slits(Net& net, const Mesh& mesh, const std::vector<SlitApex>& slit
     const int n = static_cast<int>(piece.faces.size());
     int best = -1;
     long best_even = -1;
+    std::vector<char> below;  // the best hinge's subtree
     for (int child : path_children(net, s.face_a, s.face_b)) {
       const int parent = net.parent[child];
       if (parent < 0 || !has_corner(mesh.faces[child], s.vertex) || !has_corner(mesh.faces[parent], s.vertex)) continue;
-      const std::vector<char> below = subtree(net, piece.faces, child);
+      std::vector<char> in = subtree(net, piece.faces, child);
       long size = 0;
-      for (int f : piece.faces) size += below[f];
+      for (int f : piece.faces) size += in[f];
       const long even = std::min<long>(size, n - size);
-      if (even > best_even || (even == best_even && child < best)) best = child, best_even = even;
+      if (even > best_even || (even == best_even && child < best)) best = child, best_even = even, below = std::move(in);
     }
     if (best < 0) continue;
-    const std::vector<char> below = subtree(net, piece.faces, best);
     NetPiece part;
     part.root = best;
     std::vector<int> rest;
