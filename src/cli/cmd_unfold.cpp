@@ -538,6 +538,11 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     // Sheets are cut by hand: a dense model is decimated to what can be cut at the sheets' size. The net
     // JSON alone is for programs, which get every face unless --faces says otherwise.
     const bool budget_applies = !args->out.empty() || args->faces.faces_given;
+    // UVs with no texture to paint show nothing on paper, yet their seams would hold the decimation back
+    // (assimp's Wuson.ply kept 435 faces where the same model from Wuson.off keeps 227).
+    if (budget_applies && std::none_of(loaded.materials.begin(), loaded.materials.end(),
+                                       [](const Material& m) { return m.has_texture(); }))
+      loaded.corner_uv.clear();
     args->layout.quiet = args->layout.quiet || global.quiet;
     ProgressLine progress(!global.quiet && isatty(STDERR_FILENO));
     options.progress = progress.callback();

@@ -29,6 +29,8 @@ struct Material {
   TextureWrap wrap_u = TextureWrap::repeat;  ///< along the image's width
   TextureWrap wrap_v = TextureWrap::repeat;  ///< along the image's height
   bool nearest = false;  ///< texels drawn as sharp squares (glTF magFilter NEAREST: pixel art), else smoothed
+
+  bool has_texture() const { return !texture_bytes.empty() || !texture_path.empty(); }
 };
 
 /// A triangle mesh. Faces are counter-clockwise seen from outside.

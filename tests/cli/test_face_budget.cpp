@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/generators.h"
@@ -74,6 +75,16 @@ Job run_job(const std::string& model, const std::string& options, const fs::path
   return job;
 }
 
+// Glue tabs the run left out, over those it wanted ("N of M glue tab(s) left out"); 0 of 0 when none was.
+std::pair<int, int> tabs_left_out(const std::string& out) {
+  const size_t left = out.find(" glue tab(s) left out");
+  if (left == std::string::npos) return {0, 0};
+  const size_t start = out.rfind("warning: ", left) + 9;
+  int dropped = 0, wanted = 0;
+  REQUIRE(std::sscanf(out.c_str() + start, "%d of %d", &dropped, &wanted) == 2);
+  return {dropped, wanted};
+}
+
 }  // namespace
 
 TEST_CASE("--min-edge on the icosphere: decimated until the median printed edge reaches it, and said so") {
@@ -123,14 +134,9 @@ TEST_CASE("a dense real scan with defaults: decimated, median printed edge >= 8 
   CHECK(faces > 100);
   CHECK(median_edge(job.net) * title_scale(job.text) >= 8.0);
   CHECK(job.text.find("decimated from 3 674 to " + std::to_string(faces) + " faces") != std::string::npos);
-  // Buildable: a tab on 95 % of the glued edges ("N of M glue tab(s) left out" when any is).
-  const size_t left = job.out.find(" glue tab(s) left out");
-  if (left != std::string::npos) {
-    const size_t start = job.out.rfind("warning: ", left) + 9;
-    int dropped = 0, wanted = 0;
-    REQUIRE(std::sscanf(job.out.c_str() + start, "%d of %d", &dropped, &wanted) == 2);
-    CHECK(dropped <= 0.05 * wanted);
-  }
+  // Buildable: a tab on 95 % of the glued edges.
+  const auto [dropped, wanted] = tabs_left_out(job.out);
+  CHECK(dropped <= 0.05 * wanted);
   // The suggestion names a size for more detail.
   CHECK(job.text.find("more detail: --height") != std::string::npos);
   // With an explicit size the same rule holds at that size.
@@ -138,6 +144,26 @@ TEST_CASE("a dense real scan with defaults: decimated, median printed edge >= 8 
   REQUIRE(tall.code == 0);
   CHECK(median_edge(tall.net) * title_scale(tall.text) >= 8.0 * 0.95);
   CHECK(tall.net["source"]["faces"].get<int>() > faces);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("UVs with no texture to paint do not hold the decimation back: assimp's Wuson.ply comes out as Wuson.off") {
+  // The same model twice: the PLY carries UVs (and no material), the OFF none. Their seams kept 435 faces
+  // where the OFF keeps 227, and 42 of 217 glued edges without a tab.
+  const std::string ply = flowfold::test::fetched_model_or_skip("assimp-testmodels/root/usr/share/assimp/models/PLY/Wuson.ply");
+  const std::string off = flowfold::test::fetched_model_or_skip("assimp-testmodels/root/usr/share/assimp/models/OFF/Wuson.off");
+  if (ply.empty() || off.empty()) return;
+  const fs::path dir = scratch_dir("uv-no-texture");
+  const Job from_ply = run_job(ply, "--max-iterations 20000 --time-limit 0", dir);
+  const Job from_off = run_job(off, "--max-iterations 20000 --time-limit 0", dir);
+  INFO(from_ply.out);
+  REQUIRE(from_ply.code == 0);
+  REQUIRE(from_off.code == 0);
+  const int faces = from_ply.net["source"]["faces"].get<int>();
+  CHECK(faces == from_off.net["source"]["faces"].get<int>());
+  CHECK(faces < 3704 / 10);
+  const auto [dropped, wanted] = tabs_left_out(from_ply.out);
+  CHECK(dropped <= 0.05 * wanted);
   fs::remove_all(dir);
 }
 
