@@ -101,13 +101,17 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
     PolygonGrid lines(lo, hi, cell), labels(lo, hi, cell);
     for (const Segment& seg : d.cuts) lines.add(line_ink(seg, 0.15));
     for (const FoldLine& f : d.folds) lines.add(line_ink(f.line, 0.15));
-    auto clear_inside = [&](const Box& box) {
-      const std::vector<Vec2> b = polygon(box);
-      if (lines.overlaps(b) || labels.overlaps(b)) return false;
-      // Its centre on the piece: with no line crossed, the whole box is.
+    auto centre_on_piece = [&](const Box& box) {
       const Vec2 c = 0.5 * (box[0] + box[2]);
       return grids[p].overlaps({c + Vec2(-0.01, -0.01), c + Vec2(0.01, -0.01), c + Vec2(0.01, 0.01), c + Vec2(-0.01, 0.01)});
     };
+    // Its centre on the piece: with no line crossed, the whole box is.
+    auto clear_inside = [&](const Box& box) {
+      const std::vector<Vec2> b = polygon(box);
+      return !lines.overlaps(b) && !labels.overlaps(b) && centre_on_piece(box);
+    };
+    // Over lines but clear of every other id: a number across a fold still reads, two numbers on each other not.
+    auto clear_of_labels = [&](const Box& box) { return !labels.overlaps(polygon(box)) && centre_on_piece(box); };
     // Piece label in the face with the largest incircle.
     int best = -1;
     double best_r = 0;
@@ -154,6 +158,7 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
                                     tab->polygon, [](const Box&) { return true; });
         if (fit) {
           d.labels.push_back(fit->label);
+          labels.add(polygon(fit->box));  // off the piece: only the ids over lines below can meet it
           ++sheets_.ids_on_tabs;
           continue;
         }
@@ -189,24 +194,25 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
                                  {a, b, incenter}, [&](const Box& box) { return !labels.overlaps(polygon(box)); });
       return fit && place_inside(*fit);
     };
-    // Then anywhere near the edge on the piece, across flat hinges, clear of lines and labels.
-    auto fit_in_piece = [&](const IdSlot& slot) -> bool {
+    // Then anywhere near the edge on the piece, across flat hinges, where `clear` says.
+    auto fit_in_piece = [&](const IdSlot& slot, const auto& clear,
+                            std::initializer_list<double> gaps) -> std::optional<Fitted> {
       const std::string text = edge_id_text(slot.glued + 1);
       const GluedEdge& ge = glued_.glued[slot.glued];
       const Vec2 A = ge.base[slot.side][0] * s, B = ge.base[slot.side][1] * s;
       const double len = (B - A).norm();
-      if (!(len > 0)) return false;
+      if (!(len > 0)) return std::nullopt;
       const Vec2 u = (B - A) / len, n_in(-u.y(), u.x());
       for (double h = std::max(std::min(3.0, 0.25 * len), floor_h);; h = std::max(h * 0.85, floor_h)) {
         const double w = estimate_text_width(text, h);
-        for (double gap : {0.25, 0.6, 1.2, 2.0})
-          for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) {
+        for (double gap : gaps)
+          for (double t : {0.5, 0.35, 0.65, 0.2, 0.8, 0.05, 0.95}) {
             const Vec2 bottom = A + (B - A) * t + n_in * gap;
             const Box box = text_box(bottom, u, n_in, w, h);
-            if (clear_inside(box))
-              return place_inside({{text, bottom + n_in * (h / 2), u, h, w * 1.05, LabelKind::EdgeId}, box});
+            if (clear(box))
+              return Fitted{{text, bottom + n_in * (h / 2), u, h, w * 1.05, LabelKind::EdgeId}, box};
           }
-        if (h <= floor_h) return false;
+        if (h <= floor_h) return std::nullopt;
       }
     };
     // Just outside the cut, clear of the piece, its tabs and the ids already out there, with a leader when
@@ -235,6 +241,7 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
             drafts[p].leaders.push_back({at, bottom});
           }
           tab_grids[p].add(poly);
+          labels.add(polygon(box));  // off the piece, as the tabs' ids
           drafts[p].labels.push_back({text, bottom + n_out * (floor_h / 2), -u, floor_h, w * 1.05, LabelKind::EdgeId});
           drafts[p].extra_ink.insert(drafts[p].extra_ink.end(), box.begin(), box.end());
           ++sheets_.ids_outside;
@@ -246,18 +253,26 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
     for (const IdSlot& slot : no_tab)
       if (!fit_near_edge(slot)) rest.push_back(slot);
     for (const IdSlot& slot : rest)
-      if (!fit_in_piece(slot) && !fit_outside(slot)) last.push_back(slot);
-    // No room at the floor anywhere: at the floor in the face all the same (a number over a line still reads;
-    // a smaller one does not), and reported.
+      if (const auto fit = fit_in_piece(slot, clear_inside, {0.25, 0.6, 1.2, 2.0, 3.0})) place_inside(*fit);
+      else if (!fit_outside(slot)) last.push_back(slot);
+    // No room at the floor clear of lines: at the floor over them (a number over a line still reads; a smaller
+    // one does not), clear of the other ids where it can be, and reported.
     for (const IdSlot& slot : last) {
+      ++crowded[p];
+      ++sheets_.ids_crowded;
+      if (const auto fit = fit_in_piece(slot, clear_of_labels, {0.25, 0.6, 1.2, 2.0, 3.0, 4.5})) {
+        drafts[p].labels.push_back(fit->label);
+        labels.add(polygon(fit->box));
+        continue;
+      }
       const EdgeSide m = longest_member(slot);
       const Vec2 a = C(m.face, m.k), b = C(m.face, m.k + 1);
       const Vec2 u = (b - a).normalized(), n_in(-u.y(), u.x());
       const std::string text = edge_id_text(slot.glued + 1);
-      drafts[p].labels.push_back({text, 0.5 * (a + b) + n_in * (0.75 * floor_h + 0.15), u, floor_h,
-                                  estimate_text_width(text, floor_h) * 1.05, LabelKind::EdgeId});
-      ++crowded[p];
-      ++sheets_.ids_crowded;
+      const double w = estimate_text_width(text, floor_h);
+      const Vec2 bottom = 0.5 * (a + b) + n_in * (0.25 * floor_h + 0.15);
+      drafts[p].labels.push_back({text, bottom + n_in * (floor_h / 2), u, floor_h, w * 1.05, LabelKind::EdgeId});
+      labels.add(polygon(text_box(bottom, u, n_in, w, floor_h)));
     }
   }
   if (sheets_.ids_crowded > 0) {

@@ -80,7 +80,8 @@ void set_text(TextStyle& s, const std::string& key, const std::string& v, const 
   if (key == "draw") s.draw = p.boolean(v);
   else if (key == "color") s.color = p.color(v);
   else if (key == "font") s.font = v;
-  else p.fail("unknown key '" + key + "' for text (draw, color, font)");
+  else if (key == "halo") s.halo = p.color(v);
+  else p.fail("unknown key '" + key + "' for text (draw, color, font, halo)");
 }
 
 }  // namespace

@@ -27,6 +27,8 @@ struct TextStyle {
   bool draw = true;
   Rgba color;
   std::string font;           ///< Pango family; empty = the page font
+  /// Drawn around the text where the sheet is textured, so a dark id reads on a dark texture; alpha 0 = none.
+  Rgba halo{1, 1, 1, 0};
 };
 
 /// Cutting machines and print-and-cut ([cutter] section; see docs/cutters.md).

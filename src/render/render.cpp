@@ -110,7 +110,9 @@ const TextStyle& text_style(const Profile& p, LabelKind kind) {
   return p.note;
 }
 
-void draw_label(cairo_t* cr, TextCache& cache, const Label& l, const TextStyle& style) {
+/// Draws label `l` filled; or, with `halo_mm` > 0, only a stroke that far around its glyphs (in the current
+/// source colour), to lay under the filled text.
+void draw_label(cairo_t* cr, TextCache& cache, const Label& l, const TextStyle& style, double halo_mm = 0) {
   const TextCache::Shaped& s = cache.get(l.text, style.font);
   if (s.width <= 0) return;
   double k = l.height / (kShapeEm * kCapHeightEm);  // layout mm → label mm
@@ -122,13 +124,24 @@ void draw_label(cairo_t* cr, TextCache& cache, const Label& l, const TextStyle& 
   // Centre the cap box (baseline up to cap height) on the label's centre.
   if (s.glyphs) {
     cairo_move_to(cr, -s.width / 2, kShapeEm * kCapHeightEm / 2);  // glyphs are drawn on the baseline
-    pango_cairo_show_glyph_string(cr, s.font, s.glyphs);
+    if (halo_mm > 0) pango_cairo_glyph_string_path(cr, s.font, s.glyphs);
+    else pango_cairo_show_glyph_string(cr, s.font, s.glyphs);
   } else {
     cairo_move_to(cr, -s.width / 2, -(s.baseline - kShapeEm * kCapHeightEm / 2));
-    pango_cairo_show_layout(cr, s.layout);
+    if (halo_mm > 0) pango_cairo_layout_path(cr, s.layout);
+    else pango_cairo_show_layout(cr, s.layout);
+  }
+  if (halo_mm > 0) {
+    cairo_set_line_width(cr, 2 * halo_mm / k);  // a stroke straddles the outline
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_stroke(cr);
   }
   cairo_restore(cr);
 }
+
+/// A halo's reach around a label's glyphs, per mm of its cap height: a stroke's width of clear texture round
+/// each digit, narrow enough that neighbouring ids' halos seldom meet.
+constexpr double kHaloPerCapHeight = 0.2;
 
 /// Draws one page in mm (the caller has set the transform). Model ink is clipped to the page's content
 /// area, decorations to its printable area: nothing reaches the margins.
@@ -207,6 +220,16 @@ void draw_page(cairo_t* cr, const Page& page, const Profile& prof, TextCache& te
       if (painter->paints(t.glued_to) && glued_face_corners(painter->mesh(), t, corners))
         painter->paint_polygon(cr, t.glued_to, corners, t.polygon);
   }
+  // Halos under the lines too: an id printed over a line leaves the line whole. Only where there is a texture
+  // to read the ids against.
+  if (painter)
+    for (const Label& l : page.labels) {
+      const TextStyle& style = text_style(prof, l.kind);
+      if ((l.kind == LabelKind::EdgeId || l.kind == LabelKind::Piece) && style.draw && style.halo.a > 0) {
+        set_color(cr, style.halo);
+        draw_label(cr, text, l, style, kHaloPerCapHeight * l.height);
+      }
+    }
   // Under the lines, so no fold or cut is hidden by a tag.
   for (const Label& l : page.labels)
     if (l.kind == LabelKind::Piece)

@@ -427,6 +427,7 @@ TEST_CASE("textures: a real JPEG-textured OBJ (assimp's spider) prints its textu
       for (int x = static_cast<int>(lo_px.x()); x <= static_cast<int>(hi_px.x()); x += 2) {
         const Eigen::Vector2d ab = P.inverse() * (Vec2(x + 0.5, y + 0.5) - q0);
         if (std::min({ab.x(), ab.y(), 1 - ab.x() - ab.y()}) < 0.15) continue;
+        if (under_edge_id(page, Vec2(x + 0.5, y + 0.5) / px)) continue;  // its digits and their light halo
         const Eigen::Vector2d t = Eigen::DiagonalMatrix<double, 2>(tw, th) * (uv[0].cast<double>() + U * ab) -
                                   Eigen::Vector2d(0.5, 0.5);
         const int i0 = static_cast<int>(std::floor(t.x())), j0 = static_cast<int>(std::floor(t.y()));
@@ -449,7 +450,7 @@ TEST_CASE("textures: a real JPEG-textured OBJ (assimp's spider) prints its textu
   MESSAGE("spider: ", faces_seen.size(), " faces, ", compared, " pixels compared, ", matched, " matched");
   CHECK(faces_seen.size() >= 8);
   CHECK(compared >= 10000);
-  CHECK(matched >= compared * 98 / 100);  // the rest: printed edge ids and lines over the faces
+  CHECK(matched >= compared * 98 / 100);  // the rest: lines over the faces
 }
 
 TEST_CASE("textures: a NEAREST sampler draws texels as sharp squares, the default smooths them") {

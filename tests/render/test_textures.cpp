@@ -295,3 +295,54 @@ TEST_CASE("textures: --tab-fill texture paints tabs in the glued face's texture 
     }
   }
 }
+
+TEST_CASE("textures: edge ids on a textured sheet get a light halo, and nothing else on the sheet changes") {
+  const Mesh mesh = load_mesh(FLOWFOLD_SOURCE_DIR "/examples/box_textured.gltf");
+  const Net net = tabu_net(mesh);
+  const Sheets sheets = layout_sheets(mesh, net, LayoutOptions{});
+  const Page& page = sheets.pages.at(0);
+  const Profile with = load_profile("print");
+  REQUIRE(with.edge_id.halo.a > 0);
+  Profile without = with;
+  without.edge_id.halo.a = 0;
+  CutterTempDir dir("halo");
+  const double dpi = 150, px = dpi / 25.4;
+  RenderOptions ro;
+  ro.dpi = dpi;
+  auto read = [&](const std::string& name) { return slurp(dir.file(name)); };
+  // Without a texture the halo is not drawn at all: the same bytes.
+  render_sheets(sheets, with, dir.file("plain_with.png"), ro);
+  render_sheets(sheets, without, dir.file("plain_without.png"), ro);
+  CHECK(read("plain_with.png") == read("plain_without.png"));
+
+  ro.mesh = &mesh;
+  render_sheets(sheets, with, dir.file("with.png"), ro);
+  render_sheets(sheets, without, dir.file("without.png"), ro);
+  cairo_surface_t* a = cairo_image_surface_create_from_png(dir.file("with.png").c_str());
+  cairo_surface_t* b = cairo_image_surface_create_from_png(dir.file("without.png").c_str());
+  REQUIRE(cairo_surface_status(a) == CAIRO_STATUS_SUCCESS);
+  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
+  int ids = 0;
+  for (const Label& l : page.labels) ids += l.kind == LabelKind::EdgeId;
+  REQUIRE(ids > 0);
+  std::vector<char> near_id(static_cast<size_t>(w) * h, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) near_id[static_cast<size_t>(y) * w + x] = under_edge_id(page, Vec2(x + 0.5, y + 0.5) / px, 2 / px);
+  auto white = [](const Rgb& c) { return c.r >= 235 && c.g >= 235 && c.b >= 235; };
+  int changed_elsewhere = 0, white_with = 0, white_without = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const Rgb pa = pixel(a, x, y), pb = pixel(b, x, y);
+      if (!near_id[static_cast<size_t>(y) * w + x]) {
+        changed_elsewhere += !close(pa, pb, 0);
+        continue;
+      }
+      white_with += white(pa);
+      white_without += white(pb);
+    }
+  cairo_surface_destroy(a);
+  cairo_surface_destroy(b);
+  CHECK(changed_elsewhere == 0);
+  CAPTURE(white_without);
+  CHECK(white_with > white_without + 20 * ids);  // a ring of light round every id's digits
+}
