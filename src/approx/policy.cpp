@@ -264,6 +264,7 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
     SeamPolishOptions polish;
     polish.flat = flat;
     polish.end_cost = options.cut_end_cost;
+    polish.short_cut_cost = options.short_cut_cost;
     out.polish = polish_seams(mesh, topo, out.net, polish);
   }
   // The net states how far its lengths are from the model's: flattening a flat face changes its own edges by at

@@ -42,6 +42,8 @@ struct UnfoldPolicyOptions {
   bool polish_seams = true;
   /// What polishing charges for a cut ending at a smooth vertex, a slit no glue tab fits (SeamPolishOptions::end_cost).
   double cut_end_cost = SeamPolishOptions{}.end_cost;
+  /// What polishing charges for a cut edge too short for a glue tab (SeamPolishOptions::short_cut_cost).
+  double short_cut_cost = SeamPolishOptions{}.short_cut_cost;
   ProgressCallback progress;
 };
 

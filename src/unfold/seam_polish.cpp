@@ -84,7 +84,8 @@ class Polisher {
   double cost(int f, int k) const {
     const int g = topo_.neighbor[f][k];
     const double len = (mesh_.corner(f, (k + 1) % 3) - mesh_.corner(f, k)).norm();
-    return seam_cost(len, normal_[f], normal_[g]);
+    const double shortness = std::max(0.0, 1.0 - len / (opt_.short_cut_length * cell_));
+    return seam_cost(len, normal_[f], normal_[g]) + opt_.short_cut_cost * cell_ * shortness;
   }
 
   // A glued edge, as polishing sees it: manifold, not a hinge, not inside a flat region (a closed cut).

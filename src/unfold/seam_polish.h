@@ -23,6 +23,11 @@ struct SeamPolishOptions {
   /// The cost of a cut ending at a smooth interior vertex (unfold/cut_ends.h: a slit no glue tab fits), in
   /// mean edge lengths; less towards a sharp corner, nothing on a boundary. 0: ends cost nothing.
   double end_cost = 4.0;
+  /// A glued edge shorter than `short_cut_length` mean edge lengths has no room for a glue tab at the size its
+  /// model is printed (decimated to a median printed edge of --min-edge): cutting it costs up to
+  /// `short_cut_cost` mean edge lengths more, the shorter the more. 0: no such cost.
+  double short_cut_cost = 4.0;
+  double short_cut_length = 0.35;
   /// The flat regions the net keeps whole (the ones Tabu ran with), or null. A piece whose regions are not all
   /// whole is left untouched.
   std::shared_ptr<const FlatRegions> flat;

@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "approx/policy.h"
+#include "mesh/decimate.h"
 #include "mesh/generators.h"
 #include "mesh/generators_more.h"
+#include "mesh/operators.h"
 #include "mesh/validate.h"
 #include "net_asserts.h"
 #include "support/test_models.h"
@@ -173,4 +175,38 @@ TEST_CASE("flat policy: OpenSCAD and assimp models keep their flat faces whole, 
     return;
   }
   CHECK(after < before);  // over the real models together, polishing found cheaper seams
+}
+
+TEST_CASE("flat policy: polishing moves cuts off edges too short for a glue tab (openscad's pcbvicebar, 1-2 mm chamfers)") {
+  const std::string path = test::fetched_model("openscad-testing-data/root/usr/share/openscad/testdata/scad/misc/bad-stl-pcbvicebar.stl");
+  if (path.empty()) return;
+  // As the main job cuts it at its defaults: decimated to 82 faces, sharp edges kept.
+  DecimateOptions decimate;
+  decimate.target_faces = 82;
+  decimate.keep_features = true;
+  decimate.best_effort = true;
+  decimate.max_aspect = 15;
+  const Mesh mesh = decimate_mesh(load_valid_mesh(path), decimate);
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  const std::vector<Vec3> normal = face_normals(mesh.positions, mesh.faces);
+  const double too_short = SeamPolishOptions{}.short_cut_length * mean_edge_length(mesh);
+  // Cut edges (not hinges, not closed inside a flat face) shorter than a tab needs.
+  auto short_cuts = [&](const Run& r) {
+    int n = 0;
+    for (int f = 0; f < mesh.num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int g = topo.neighbor[f][k];
+        if (g < f || r.outcome.net.parent[f] == g || r.outcome.net.parent[g] == f) continue;
+        if (normal[f].dot(normal[g]) > 1 - 1e-9) continue;  // closed inside a flat face
+        n += (mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k)).norm() < too_short;
+      }
+    return n;
+  };
+  UnfoldPolicyOptions charged = by_iterations(1, 50000), free = charged;
+  free.short_cut_cost = 0;
+  const Run with = unfold_checked(mesh, charged), without = unfold_checked(mesh, free);
+  CHECK(with.outcome.polish.cost_after <= with.outcome.polish.cost_before);
+  CAPTURE(short_cuts(without));
+  CHECK(with.outcome.polish.swaps > 0);
+  CHECK(short_cuts(with) * 4 <= short_cuts(without) * 3);  // 20 against 32 when measured
 }
