@@ -50,14 +50,14 @@ class Simplifier {
   SimplifyForUnfoldingResult run() {
     result_.faces_before = input_.num_faces();
     State current{input_, {}, 0, 0.0, 0};
-    current.mesh.corner_uv.clear();
-    const long first = options_.first_max_iterations > 0 ? options_.first_max_iterations : options_.round_max_iterations;
-    unfold(current, build_topology(current.mesh.num_vertices(), current.mesh.faces), {}, 0, first, first_budget());
+    unfold(current, build_topology(current.mesh.num_vertices(), current.mesh.faces), {}, 0,
+           iterations(options_.first_max_iterations, options_.first_iterations_per_face, current.mesh));
     if (current.overlaps == 0) return finish(State{input_, std::move(current.net), 0, 0.0, 0});
+    report(0, current);
     State best = current;
-    for (int round = 1; round <= options_.max_rounds; ++round) {
+    for (int round = 1; round <= options_.max_rounds && !result_.clock_stopped; ++round) {
       if (out_of_time()) {
-        result_.note = "time limit reached after " + std::to_string(round - 1) + " rounds";
+        stopped_by_clock("after " + std::to_string(round - 1) + " rounds");
         break;
       }
       // A change beyond the distance limit is tried again at half the strength, three times at most.
@@ -104,45 +104,48 @@ class Simplifier {
     if (next.hausdorff > options_.max_hausdorff) return next;
     const Topology topo = build_topology(next.mesh.num_vertices(), next.mesh.faces);
     unfold(next, topo, carried_tree(topo, edit.old_face, from.net.parent), result_.rounds + 1,
-           options_.round_max_iterations, round_budget());
+           iterations(options_.round_max_iterations, options_.round_iterations_per_face, next.mesh));
     return next;
   }
 
-  void unfold(State& state, const Topology& topo, std::vector<int> start, int round, long max_iterations,
-              double seconds) {
+  // Tabu within `max_iterations`; the stall rule counts iterations only (no stall_seconds), and the clock is there
+  // only as the safety net: a run it ends is reported.
+  void unfold(State& state, const Topology& topo, std::vector<int> start, int round, long max_iterations) {
     TabuOptions tabu = fast_tabu_options();
     tabu.seed = options_.seed + static_cast<std::uint64_t>(round);
     tabu.start_parent = std::move(start);
-    tabu.time_limit = seconds;
     tabu.max_iterations = max_iterations;
+    tabu.stall_seconds = 0.0;
+    tabu.time_limit = options_.time_limit > 0.0 ? std::max(1e-3, options_.time_limit - seconds_since(t0_)) : 0.0;
     TabuResult r = tabu_unfold(state.mesh, topo, tabu);
     result_.iterations += r.iterations;
     state.overlaps = r.overlaps;
     state.net = std::move(r.net);
+    if (!r.overlap_free && !r.stalled && r.iterations < max_iterations)
+      stopped_by_clock("in the Tabu run of round " + std::to_string(round) + ", after " + std::to_string(r.iterations) +
+                       " of its " + std::to_string(max_iterations) + " iterations");
   }
 
-  // The input gets 30 % of the time (its net is where the rounds start from; a round's Tabu starts near a solution).
-  double first_budget() const {
-    if (options_.round_time_limit > 0.0) return round_budget();
-    return options_.time_limit > 0.0 ? 0.3 * options_.time_limit : 0.0;
-  }
-
-  double round_budget() const {
-    const bool timed = options_.time_limit > 0.0;
-    const double left = timed ? std::max(0.0, options_.time_limit - seconds_since(t0_)) : 0.0;
-    if (options_.round_time_limit > 0.0) return timed ? std::min(options_.round_time_limit, left) : options_.round_time_limit;
-    if (!timed) return 0.0;
-    const int rounds_left = std::max(1, options_.max_rounds - result_.rounds);
-    return std::max(0.05, left / rounds_left);
+  // An explicit budget, else per face (at least 100 iterations).
+  static long iterations(long explicit_budget, double per_face, const Mesh& mesh) {
+    if (explicit_budget > 0) return explicit_budget;
+    return std::max(100L, std::lround(per_face * mesh.num_faces()));
   }
 
   bool out_of_time() const { return options_.time_limit > 0.0 && seconds_since(t0_) >= options_.time_limit; }
+
+  void stopped_by_clock(const std::string& where) {
+    result_.clock_stopped = true;
+    result_.note = "wall-clock safety limit of " + std::to_string(static_cast<long>(std::ceil(options_.time_limit))) +
+                   " s reached " + where + ": the result depends on the machine's speed";
+  }
 
   void report(int round, const State& s) const {
     if (!options_.progress) return;
     options_.progress("simplify", double(round) / options_.max_rounds,
                       "round " + std::to_string(round) + ": " + std::to_string(s.overlaps) + " overlaps, " +
-                          std::to_string(s.mesh.num_faces()) + " faces");
+                          std::to_string(s.mesh.num_faces()) + " faces, " + std::to_string(result_.iterations) +
+                          " Tabu iterations in all");
   }
 
   SimplifyForUnfoldingResult finish(State best) {

@@ -16,11 +16,17 @@ namespace flowfold {
 
 struct SimplifyForUnfoldingOptions {
   std::uint64_t seed = 1;
-  double time_limit = 30.0;         ///< seconds for the whole route; <= 0: none (then set the iteration limits)
-  double round_time_limit = 0.0;    ///< seconds of Tabu per round; <= 0: an even share of what is left (min 0.05)
-  long round_max_iterations = 0;    ///< Tabu iterations per round (0: none); set it for byte-reproducible runs
-  long first_max_iterations = 0;    ///< Tabu iterations on the input (0: round_max_iterations)
+  /// The budgets are Tabu iterations and rounds, never seconds, so that the same input, options and seed give the
+  /// same shape and net on any machine at any load. Tabu on the input: `first_max_iterations`, or when that is 0
+  /// `first_iterations_per_face` × its faces; per round likewise (the rounds start from a tree with few overlaps).
+  long first_max_iterations = 0;
+  long round_max_iterations = 0;
+  double first_iterations_per_face = 8.0;
+  double round_iterations_per_face = 1.0;
   int max_rounds = 60;              ///< change-and-unfold rounds at most
+  /// A safety net, not a budget: wall-clock seconds for the whole route (<= 0: none). When it ends a Tabu run or the
+  /// rounds, the result depends on the machine's speed and load: `clock_stopped` and the note say so.
+  double time_limit = 600.0;
   /// Relative Hausdorff distance (of the input's diagonal) no round may exceed: a change beyond it is tried again at
   /// half the strength (steps and collapses), three times at most, then the route stops. No vertex moves, and no
   /// edge longer is collapsed, by more than half of it in one round.
@@ -44,9 +50,12 @@ struct SimplifyForUnfoldingResult {
   int overlaps = 0;            ///< overlaps left in `net` (0 when found)
   long iterations = 0;         ///< Tabu iterations in all
   double seconds = 0.0;
-  std::string note;            ///< why it stopped without a net, for the summary
-  /// The shape unfolded: the input's surviving faces (face_id, face_polygon, face_material kept, no UVs) and
-  /// vertices (moved ones at their new positions). When !found, the state with fewest overlaps seen.
+  /// The wall-clock safety net (options.time_limit) ended a Tabu run or the rounds: not reproducible.
+  bool clock_stopped = false;
+  std::string note;            ///< why it stopped without a net, or that the clock stopped it, for the summary
+  /// The shape unfolded: the input's surviving faces (face_id, face_polygon, face_material and corner UVs kept: a
+  /// moved vertex keeps its UV, a collapsed edge's faces take the kept vertex's) and vertices (moved ones at their
+  /// new positions). When !found, the state with fewest overlaps seen.
   Mesh mesh;
   Net net;                     ///< a net of `mesh` (positions = mesh.positions); method "simplify"
 };

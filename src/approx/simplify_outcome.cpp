@@ -4,14 +4,16 @@
 
 namespace flowfold {
 
-bool simplify_split_outcome(Mesh& mesh, UnfoldOutcome& outcome, const SimplifyForUnfoldingOptions& options) {
+SplitSimplification simplify_split_outcome(Mesh& mesh, UnfoldOutcome& outcome, const SimplifyForUnfoldingOptions& options) {
   std::vector<int> component;
   const int parts = face_components(build_topology(mesh.num_vertices(), mesh.faces), component);
-  if (outcome.net.overlaps == 0 && static_cast<int>(outcome.net.pieces.size()) <= parts) return false;
+  SplitSimplification done;
+  if (outcome.net.overlaps == 0 && static_cast<int>(outcome.net.pieces.size()) <= parts) return done;
   SimplifyForUnfoldingResult r = simplify_for_unfolding(mesh, options);
+  if (r.clock_stopped) done.clock_warning = "simplify: " + r.note;
   if (!r.found || !r.approximated) {
     outcome.notes.push_back("simplify: no single piece per part (" + (r.note.empty() ? "input unchanged" : r.note) + ")");
-    return false;
+    return done;
   }
   UnfoldOutcome simplified;
   simplified.net = std::move(r.net);
@@ -29,7 +31,8 @@ bool simplify_split_outcome(Mesh& mesh, UnfoldOutcome& outcome, const SimplifyFo
                              std::to_string(outcome.net.pieces.size()) + " pieces");
   mesh = std::move(r.mesh);
   outcome = std::move(simplified);
-  return true;
+  done.replaced = true;
+  return done;
 }
 
 }  // namespace flowfold

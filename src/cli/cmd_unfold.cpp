@@ -367,16 +367,19 @@ Run run_once(const Job& job, DecimationSource& shared, const RoundRequest& reque
   if (worth_unfolding && !worth_unfolding(run.mesh)) return run;  // no net: not taken
   const Topology topo = build_topology(run.mesh.num_vertices(), run.mesh.faces);
   run.result = unfold_mesh(run.mesh, topo, job.options);
+  std::string clock_warning;
   if (job.args.unfold.simplify_to_unfold) {
+    // Its budgets are iterations (reproducible); --approx-time-limit is only its wall-clock safety net.
     SimplifyForUnfoldingOptions simplify;
     simplify.seed = job.args.unfold.seed;
     simplify.time_limit = job.args.unfold.approx_time_limit;
     simplify.round_max_iterations = job.args.unfold.step_max_iterations;
     simplify.progress = job.options.progress;
-    simplify_split_outcome(run.mesh, run.result, simplify);
+    clock_warning = simplify_split_outcome(run.mesh, run.result, simplify).clock_warning;
   }
   if (job.args.out.empty() || run.result.net.parent.empty()) return run;
   lay_out(run, job.plan, job.args.layout);
+  if (!clock_warning.empty()) run.sheets.warnings.push_back(clock_warning + " (a larger --approx-time-limit avoids it)");
   return run;
 }
 

@@ -45,9 +45,10 @@ TabuResult tabu_by_iterations(const Mesh& mesh, long iterations) {
   return tabu_unfold(mesh, build_topology(mesh.num_vertices(), mesh.faces), o);
 }
 
+// The default wall-clock safety limit stays: it must not trigger, so the runs stay reproducible.
 SimplifyForUnfoldingOptions by_iterations(long per_round) {
   SimplifyForUnfoldingOptions o;
-  o.time_limit = 0;
+  o.first_max_iterations = per_round;
   o.round_max_iterations = per_round;
   o.max_rounds = 40;
   o.max_hausdorff = 0.05;
@@ -123,6 +124,7 @@ TEST_CASE("simplify for unfolding: iteration limits make it reproducible") {
   o.seed = 7;
   o.max_rounds = 3;
   const SimplifyForUnfoldingResult a = simplify_for_unfolding(disk, o), b = simplify_for_unfolding(disk, o);
+  CHECK_FALSE(a.clock_stopped);
   CHECK(a.rounds == b.rounds);
   CHECK(a.mesh.faces == b.mesh.faces);
   CHECK(a.mesh.positions == b.mesh.positions);
@@ -130,6 +132,19 @@ TEST_CASE("simplify for unfolding: iteration limits make it reproducible") {
   REQUIRE(a.net.corners.size() == b.net.corners.size());
   for (size_t f = 0; f < a.net.corners.size(); ++f)
     for (int k = 0; k < 3; ++k) CHECK(a.net.corners[f][k] == b.net.corners[f][k]);
+}
+
+TEST_CASE("simplify for unfolding: the wall-clock safety limit, when it stops the route, is reported") {
+  const Mesh disk = make_ruffled_disk(8, 24, 0.2, 4);
+  SimplifyForUnfoldingOptions o = by_iterations(200);
+  o.time_limit = 1e-9;  // over before the first Tabu iteration
+  const SimplifyForUnfoldingResult r = simplify_for_unfolding(disk, o);
+  CHECK(r.clock_stopped);
+  CHECK_FALSE(r.found);
+  CHECK(r.rounds == 0);
+  CHECK(r.note.find("wall-clock safety limit") != std::string::npos);
+  // Within its budgets the limit is never reached.
+  CHECK_FALSE(simplify_for_unfolding(disk, by_iterations(200)).clock_stopped);
 }
 
 TEST_CASE("simplify for unfolding: under a tight distance limit it ends without a net, with the fewest-overlap state") {
@@ -250,7 +265,7 @@ TEST_CASE("simplify_split_outcome: an overlapping unfold becomes the simplified 
   TabuResult tabu = tabu_by_iterations(mesh, 200);
   REQUIRE(tabu.overlaps > 0);
   outcome.net = std::move(tabu.net);
-  REQUIRE(simplify_split_outcome(mesh, outcome, by_iterations(200)));
+  REQUIRE(simplify_split_outcome(mesh, outcome, by_iterations(200)).replaced);
   CHECK(mesh.num_faces() < faces);
   CHECK(outcome.overlap_free);
   CHECK(outcome.approximated);
@@ -266,6 +281,6 @@ TEST_CASE("simplify_split_outcome: an overlapping unfold becomes the simplified 
   UnfoldOutcome exact;
   exact.net = tabu_by_iterations(sphere, 1000).net;
   REQUIRE(exact.net.overlaps == 0);
-  CHECK_FALSE(simplify_split_outcome(sphere, exact, by_iterations(200)));
+  CHECK_FALSE(simplify_split_outcome(sphere, exact, by_iterations(200)).replaced);
   CHECK(sphere.num_faces() == 80);
 }
