@@ -283,4 +283,19 @@ TEST_CASE("simplify_split_outcome: an overlapping unfold becomes the simplified 
   REQUIRE(exact.net.overlaps == 0);
   CHECK_FALSE(simplify_split_outcome(sphere, exact, by_iterations(200)).replaced);
   CHECK(sphere.num_faces() == 80);
+
+  // An unfold that failed where the route's own Tabu run succeeds on the shape as it is: that exact net is taken.
+  const std::vector<Vec3> positions = sphere.positions;
+  UnfoldOutcome failed;
+  failed.net = exact.net;
+  failed.net.overlaps = 1;  // as if the main job's Tabu had run out of budget
+  const SplitSimplification s = simplify_split_outcome(sphere, failed, by_iterations(3000));
+  CHECK(s.replaced);
+  CHECK(s.clock_warning.empty());
+  CHECK(failed.overlap_free);
+  CHECK_FALSE(failed.approximated);
+  CHECK(failed.net.overlaps == 0);
+  CHECK(failed.net.pieces.size() == 1);
+  CHECK(sphere.positions == positions);
+  check_is_net_of(sphere, failed.net);
 }
