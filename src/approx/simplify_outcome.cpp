@@ -27,7 +27,11 @@ SplitSimplification simplify_split_outcome(Mesh& mesh, UnfoldOutcome& outcome, c
     simplified.flow = "simplify";
     simplified.step = simplified.net.approximation.step;  // the round whose shape is unfolded
     simplified.steps = simplified.net.approximation.steps;
-    simplified.hausdorff = r.hausdorff;
+    // Over the diagonal of the shape the main job goes on with, which its printed distance is scaled by (the
+    // route's figure is over the input's; the border drawn in makes the shape a little smaller).
+    const double diagonal = bounding_box(r.mesh.positions).diagonal();
+    simplified.hausdorff = diagonal > 0.0 ? r.hausdorff * bounding_box(mesh.positions).diagonal() / diagonal : r.hausdorff;
+    simplified.net.approximation.hausdorff = simplified.hausdorff;
     simplified.notes.push_back("simplify: " + std::to_string(r.faces_before) + " -> " + std::to_string(r.faces_after) +
                                " faces in " + std::to_string(r.rounds) + " rounds, " + instead);
   } else {  // its own Tabu run unfolded the shape as it is: the exact net is better than any approximation

@@ -17,7 +17,7 @@ struct SplitSimplification {
 /// When `outcome` (an unfold of `mesh`) has more pieces than `mesh` has connected components, or overlaps left,
 /// runs simplify_for_unfolding on `mesh`. When that finds a net, `mesh` becomes the simplified shape and `outcome`
 /// its net: approximated, flow "simplify", step = the round unfolded of steps = the rounds made, its Hausdorff
-/// distance, no per-piece tally (replaced). When the route's own Tabu run unfolds `mesh` unchanged, `outcome` becomes
+/// distance (over the simplified shape's diagonal, as the main job reads it), no per-piece tally (replaced). When the route's own Tabu run unfolds `mesh` unchanged, `outcome` becomes
 /// that exact net (replaced, not approximated). Otherwise both stay and a note says why.
 SplitSimplification simplify_split_outcome(Mesh& mesh, UnfoldOutcome& outcome, const SimplifyForUnfoldingOptions& options);
 

@@ -260,6 +260,7 @@ TEST_CASE("cone_saddles: fewer saddles, the border and the far vertices in place
 
 TEST_CASE("simplify_split_outcome: an overlapping unfold becomes the simplified shape's net, reported as approximated") {
   Mesh mesh = make_ruffled_disk(8, 24, 0.2, 4);
+  const Mesh input = mesh;
   const int faces = mesh.num_faces();
   UnfoldOutcome outcome;
   TabuResult tabu = tabu_by_iterations(mesh, 200);
@@ -271,6 +272,12 @@ TEST_CASE("simplify_split_outcome: an overlapping unfold becomes the simplified 
   CHECK(outcome.approximated);
   CHECK(outcome.flow == "simplify");
   CHECK(outcome.hausdorff > 0.0);
+  // Over the simplified shape's diagonal: times that, the distance in model units the hausdorff module measures.
+  HausdorffOptions samples;
+  samples.samples = 1000;
+  CHECK(outcome.hausdorff * bounding_box(mesh.positions).diagonal() ==
+        doctest::Approx(hausdorff_distance(input.positions, input.faces, mesh.positions, mesh.faces, samples)));
+  CHECK(outcome.net.approximation.hausdorff == outcome.hausdorff);
   CHECK(outcome.step >= 1);
   CHECK(outcome.step <= outcome.steps);
   CHECK(outcome.pieces.empty());
