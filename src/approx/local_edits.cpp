@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include "core/error.h"
 #include "mesh/openmesh_types.h"
@@ -25,8 +27,55 @@ OMesh openmesh_of(const Mesh& mesh) {
   return om;
 }
 
+// The UV of every face's corners, by vertex, carried through the collapses: a face that loses a vertex to the kept
+// one takes the kept vertex's UV there (empty when the mesh has none).
+class CornerUvs {
+ public:
+  explicit CornerUvs(const Mesh& mesh) {
+    if (!mesh.has_uv()) return;
+    corners_.resize(mesh.num_faces());
+    for (int f = 0; f < mesh.num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) corners_[f][k] = {mesh.faces[f][k], mesh.corner_uv[f][k]};
+  }
+
+  bool empty() const { return corners_.empty(); }
+
+  const Eigen::Vector2f& at(int face, int vertex) const {
+    for (const auto& [v, uv] : corners_[face])
+      if (v == vertex) return uv;
+    throw std::logic_error("CornerUvs: vertex not on face");
+  }
+
+  // Half-edge h's from-vertex may go to its to-vertex without tearing the texture: no UV seam at `from` (one UV in
+  // all its faces) and the to-vertex's UV the same in the faces of the edge (so the edge is no seam either).
+  bool may_collapse(const OMesh& om, OMesh::HalfedgeHandle h) const {
+    if (empty()) return true;
+    const int from = om.from_vertex_handle(h).idx(), to = om.to_vertex_handle(h).idx();
+    const auto first = *om.vf_range(om.from_vertex_handle(h)).begin();
+    for (auto f : om.vf_range(om.from_vertex_handle(h)))
+      if ((at(f.idx(), from) - at(first.idx(), from)).norm() > kSame) return false;
+    const OMesh::FaceHandle a = om.face_handle(h), b = om.opposite_face_handle(h);
+    return !a.is_valid() || !b.is_valid() || (at(a.idx(), to) - at(b.idx(), to)).norm() <= kSame;
+  }
+
+  // Before om.collapse(h): the faces around the from-vertex that survive take the to-vertex and its UV.
+  void collapse(const OMesh& om, OMesh::HalfedgeHandle h) {
+    if (empty()) return;
+    const int from = om.from_vertex_handle(h).idx(), to = om.to_vertex_handle(h).idx();
+    const OMesh::FaceHandle edge_face = om.face_handle(h).is_valid() ? om.face_handle(h) : om.opposite_face_handle(h);
+    const Eigen::Vector2f uv = at(edge_face.idx(), to);
+    for (auto f : om.vf_range(om.from_vertex_handle(h)))
+      for (auto& corner : corners_[f.idx()])
+        if (corner.first == from) corner = {to, uv};
+  }
+
+ private:
+  static constexpr float kSame = 1e-6f;
+  std::vector<std::array<std::pair<int, Eigen::Vector2f>, 3>> corners_;
+};
+
 // Without garbage collection a face keeps its handle through the collapses: its index is the input face's.
-CollapseResult surviving_part(const OMesh& om, const Mesh& source) {
+CollapseResult surviving_part(const OMesh& om, const Mesh& source, const CornerUvs& uvs) {
   CollapseResult out;
   out.mesh.source_path = source.source_path;
   out.mesh.materials = source.materials;
@@ -49,6 +98,7 @@ CollapseResult surviving_part(const OMesh& om, const Mesh& source) {
       break;
     }
     out.mesh.faces.push_back({index[c[0]], index[c[1]], index[c[2]]});
+    if (!uvs.empty()) out.mesh.corner_uv.push_back({uvs.at(f.idx(), c[0]), uvs.at(f.idx(), c[1]), uvs.at(f.idx(), c[2])});
     out.mesh.face_id.push_back(source.face_id[f.idx()]);
     out.mesh.face_polygon.push_back(source.face_polygon[f.idx()]);
     out.mesh.face_material.push_back(source.face_material[f.idx()]);
@@ -103,12 +153,13 @@ bool may_remove(const OMesh& om, OMesh::HalfedgeHandle h) {
   return om.is_boundary(om.edge_handle(h)) && border_straightness(om, from) > std::cos(M_PI / 6.0);
 }
 
-bool try_collapse(OMesh& om, OMesh::VertexHandle a, OMesh::VertexHandle b) {
+bool try_collapse(OMesh& om, CornerUvs& uvs, OMesh::VertexHandle a, OMesh::VertexHandle b) {
   if (om.status(a).deleted() || om.status(b).deleted()) return false;
   const auto ab = om.find_halfedge(a, b);
   if (!ab.is_valid()) return false;
   for (auto h : {ab, om.opposite_halfedge_handle(ab)}) {
-    if (!may_remove(om, h) || !om.is_collapse_ok(h) || !collapse_keeps_faces(om, h)) continue;
+    if (!may_remove(om, h) || !uvs.may_collapse(om, h) || !om.is_collapse_ok(h) || !collapse_keeps_faces(om, h)) continue;
+    uvs.collapse(om, h);
     om.collapse(h);
     return true;
   }
@@ -220,6 +271,7 @@ int cone_saddles(Mesh& mesh, const Topology& topo, const std::vector<int>& faces
 CollapseResult collapse_short_edges(const Mesh& mesh, const std::vector<int>& faces, int max_collapses, int min_faces,
                                    double max_length) {
   OMesh om = openmesh_of(mesh);
+  CornerUvs uvs(mesh);
   // The candidate edges, each once, shortest first (ties by vertex ids: deterministic).
   std::vector<std::pair<double, std::pair<int, int>>> candidates;
   for (int f : faces)
@@ -235,11 +287,11 @@ CollapseResult collapse_short_edges(const Mesh& mesh, const std::vector<int>& fa
     const auto a = om.vertex_handle(edge.first), b = om.vertex_handle(edge.second);
     const auto h = om.find_halfedge(a, b);
     const int removed = h.is_valid() ? (om.is_boundary(om.edge_handle(h)) ? 1 : 2) : 0;
-    if (!try_collapse(om, a, b)) continue;
+    if (!try_collapse(om, uvs, a, b)) continue;
     faces_left -= removed;
     ++collapsed;
   }
-  CollapseResult out = surviving_part(om, mesh);
+  CollapseResult out = surviving_part(om, mesh, uvs);
   out.collapsed = collapsed;
   return out;
 }

@@ -38,7 +38,9 @@ struct CollapseResult {
 /// (OpenMesh's link test), turn no face's normal by more than 60° and leave no sliver; a boundary vertex is only
 /// removed along its boundary where the border turns by less than 30° there (an interior vertex may go onto the
 /// border: the border keeps its shape).
-/// Keeps face_id, face_polygon, face_material; drops UVs.
+/// Keeps face_id, face_polygon, face_material and the corner UVs: no collapse across a UV seam (a vertex whose
+/// faces give it different UVs is not removed, a seam edge not collapsed), and the faces that take the kept vertex
+/// take its UV.
 /// Edges longer than `max_length` (model units) stay: a collapse moves the surface by at most the edge's length.
 CollapseResult collapse_short_edges(const Mesh& mesh, const std::vector<int>& faces, int max_collapses, int min_faces,
                                    double max_length);

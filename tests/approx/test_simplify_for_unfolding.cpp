@@ -38,6 +38,32 @@ Mesh make_ruffled_disk(int rings, int sectors, double amplitude, int waves) {
   return m;
 }
 
+// UVs per corner: the vertex's (x, y), shifted by 10 in u on the faces whose centroid has x < 0, so the line x = 0
+// is a UV seam (its vertices have two UVs).
+Eigen::Vector2f planar_uv(const Vec3& p, bool shifted) { return Eigen::Vector2f(float(p.x() + (shifted ? 10 : 0)), float(p.y())); }
+bool left_side(const Mesh& m, int f) {
+  const Triangle& t = m.faces[f];
+  return m.positions[t[0]].x() + m.positions[t[1]].x() + m.positions[t[2]].x() < 0.0;
+}
+// Vertices whose faces give them more than one UV.
+int seam_vertices(const Mesh& m) {
+  std::vector<std::vector<Eigen::Vector2f>> uvs_at(m.num_vertices());
+  for (int f = 0; f < m.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) uvs_at[m.faces[f][k]].push_back(m.corner_uv[f][k]);
+  int n = 0;
+  for (const auto& uvs : uvs_at)
+    n += std::any_of(uvs.begin(), uvs.end(), [&](const Eigen::Vector2f& uv) { return uv != uvs.front(); });
+  return n;
+}
+void give_seamed_uvs(Mesh& m) {
+  m.corner_uv.clear();
+  for (int f = 0; f < m.num_faces(); ++f) {
+    std::array<Eigen::Vector2f, 3> uv;
+    for (int k = 0; k < 3; ++k) uv[k] = planar_uv(m.positions[m.faces[f][k]], left_side(m, f));
+    m.corner_uv.push_back(uv);
+  }
+}
+
 TabuResult tabu_by_iterations(const Mesh& mesh, long iterations) {
   TabuOptions o = fast_tabu_options();
   o.time_limit = 0;
@@ -193,6 +219,51 @@ TEST_CASE("collapse_short_edges: shortest edges first, the face floor kept, the 
   CHECK(after == doctest::Approx(before).epsilon(1e-12));
   const std::vector<bool> border = boundary_vertices(c.mesh.num_vertices(), c.mesh.faces);
   CHECK(std::count(border.begin(), border.end(), true) == 8);
+}
+
+TEST_CASE("collapse_short_edges: the corner UVs go with the faces, the kept vertex's UV where one was removed, seams kept") {
+  Mesh disk = make_ruffled_disk(6, 8, 0.0, 1);
+  give_seamed_uvs(disk);
+  std::vector<int> all(disk.num_faces());
+  for (int f = 0; f < disk.num_faces(); ++f) all[f] = f;
+  const CollapseResult c = collapse_short_edges(disk, all, 1000, 20, 1e9);
+  REQUIRE(c.collapsed > 0);
+  REQUIRE(c.mesh.corner_uv.size() == c.mesh.faces.size());
+  // A collapse keeps the kept vertex where it was: every corner's UV is its position's on its input face's side.
+  for (int f = 0; f < c.mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k)
+      CHECK(c.mesh.corner_uv[f][k] == planar_uv(c.mesh.positions[c.mesh.faces[f][k]], left_side(disk, c.old_face[f])));
+  // The seam's vertices (x = 0: the centre and 2 per ring) all stay.
+  CHECK(seam_vertices(disk) == 13);
+  CHECK(seam_vertices(c.mesh) == 13);
+}
+
+TEST_CASE("simplify for unfolding: a textured disk stays textured, every vertex with its UV") {
+  Mesh disk = make_ruffled_disk(8, 24, 0.2, 4);
+  give_seamed_uvs(disk);
+  SimplifyForUnfoldingOptions o = by_iterations(200);
+  const SimplifyForUnfoldingResult r = simplify_for_unfolding(disk, o);
+  REQUIRE(r.found);
+  REQUIRE(r.approximated);
+  REQUIRE(r.mesh.corner_uv.size() == r.mesh.faces.size());
+  CHECK(r.faces_after < r.faces_before);  // edges were collapsed
+  CHECK(seam_vertices(r.mesh) == seam_vertices(disk));
+  // Every corner's UV is one its vertex had in the input, on the same side of the seam as its input face: the UV
+  // names the input vertex, and the vertex moved from there by at most the rounds' moves.
+  const double moved_at_most = r.rounds * 0.5 * o.max_hausdorff * bounding_box(disk.positions).diagonal();
+  double farthest = 0.0;
+  for (int f = 0; f < r.mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2f& uv = r.mesh.corner_uv[f][k];
+      const bool left = uv.x() > 5.0f;
+      const Vec3 was(uv.x() - (left ? 10.0 : 0.0), uv.y(), 0.0);
+      const Vec3& now = r.mesh.positions[r.mesh.faces[f][k]];
+      farthest = std::max(farthest, Vec3(now.x() - was.x(), now.y() - was.y(), 0.0).norm());
+    }
+  MESSAGE("farthest move in the plane " << farthest << " of at most " << moved_at_most);
+  CHECK(farthest <= moved_at_most + 1e-5);  // UVs are floats
+  CHECK(farthest > 0.0);  // vertices did move, and kept their UVs
+  check_is_net_of(r.mesh, r.net);
 }
 
 TEST_CASE("carried_tree: the old hinges that survive are kept, the result is a spanning tree") {
