@@ -1,7 +1,7 @@
-// `flowfold MODEL -o OUT.pdf --simplify-to-unfold` as a user runs it, on a small ruffled open disk that Tabu and
-// the segmentation leave in several pieces: one piece of a simplified shape, its distance stated in the summary,
-// the net JSON and the PDF's title block, the net overlap-free (checked here from the JSON's own corners), and the
-// same bytes from a second run.
+// `flowfold MODEL -o OUT.pdf --simplify-to-unfold` as a user runs it, on a small textured, ruffled open disk that
+// Tabu and the segmentation leave in several pieces: one piece of a simplified shape, its distance stated in the
+// summary, the net JSON and the PDF's title block, the net overlap-free (checked here from the JSON's own corners),
+// still textured, and the same bytes from a second run.
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
@@ -31,14 +31,26 @@ namespace {
 using Point = std::array<double, 2>;
 using Corners = std::array<Point, 3>;
 
+// The 8 × 8 PNG of examples/box_textured.gltf.
+constexpr unsigned char kTexturePng[] = {
+    0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
+    0x00, 0x08, 0x00, 0x00, 0x00, 0x08, 0x08, 0x02, 0x00, 0x00, 0x00, 0x4b, 0x6d, 0x29, 0xdc, 0x00, 0x00, 0x00,
+    0x19, 0x49, 0x44, 0x41, 0x54, 0x78, 0xda, 0x63, 0x50, 0x48, 0xf8, 0xff, 0xbf, 0x41, 0x01, 0x93, 0x64, 0xc0,
+    0x2a, 0x0a, 0x24, 0x19, 0x06, 0xa5, 0x0e, 0x00, 0xfa, 0x02, 0x63, 0xc1, 0x53, 0x5b, 0xe4, 0x0f, 0x00, 0x00,
+    0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+
 // An open disk of `rings` × `sectors` quads, height a r² sin(2θ) (as tests/approx's ruffled disk): 60 faces at
-// 3 × 12, with a UV per vertex (its x, y) when `with_uv`.
-void write_ruffled_disk(const fs::path& path, int rings, int sectors, double amplitude, bool with_uv) {
+// 3 × 12, with a UV per vertex (its x, y) into a texture (disk.mtl, skin.png beside `path`).
+void write_ruffled_disk(const fs::path& path, int rings, int sectors, double amplitude) {
+  std::ofstream(path.parent_path() / "disk.mtl") << "newmtl skin\nKd 1 1 1\nmap_Kd skin.png\n";
+  std::ofstream(path.parent_path() / "skin.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(kTexturePng), sizeof kTexturePng);
   std::ofstream obj(path);
   obj.precision(17);
+  obj << "mtllib disk.mtl\nusemtl skin\n";
   auto vertex = [&](double x, double y, double z) {
     obj << "v " << x << ' ' << y << ' ' << z << '\n';
-    if (with_uv) obj << "vt " << 0.5 + 0.5 * x << ' ' << 0.5 + 0.5 * y << '\n';
+    obj << "vt " << 0.5 + 0.5 * x << ' ' << 0.5 + 0.5 * y << '\n';
   };
   vertex(0, 0, 0);
   for (int i = 1; i <= rings; ++i)
@@ -47,12 +59,7 @@ void write_ruffled_disk(const fs::path& path, int rings, int sectors, double amp
       vertex(r * std::cos(t), r * std::sin(t), amplitude * r * r * std::sin(2.0 * t));
     }
   auto at = [&](int i, int j) { return i == 0 ? 1 : 2 + (i - 1) * sectors + (j % sectors); };
-  auto face = [&](int a, int b, int c) {
-    if (with_uv)
-      obj << "f " << a << '/' << a << ' ' << b << '/' << b << ' ' << c << '/' << c << '\n';
-    else
-      obj << "f " << a << ' ' << b << ' ' << c << '\n';
-  };
+  auto face = [&](int a, int b, int c) { obj << "f " << a << '/' << a << ' ' << b << '/' << b << ' ' << c << '/' << c << '\n'; };
   for (int j = 0; j < sectors; ++j) face(at(0, 0), at(1, j), at(1, j + 1));
   for (int i = 1; i < rings; ++i)
     for (int j = 0; j < sectors; ++j) {
@@ -130,9 +137,9 @@ const std::string kBudget = " --time-limit 0 --max-iterations 300 --step-iterati
 
 }  // namespace
 
-TEST_CASE("--simplify-to-unfold: a ruffled disk the main job segments comes out as one piece, its distance stated") {
+TEST_CASE("--simplify-to-unfold: a textured ruffled disk the main job segments comes out as one textured piece, its distance stated") {
   const fs::path dir = scratch_dir("simplify-cli");
-  write_ruffled_disk(dir / "disk.obj", 3, 12, 0.15, false);
+  write_ruffled_disk(dir / "disk.obj", 3, 12, 0.15);
   auto run = [&](const std::string& name) {
     return run_flowfold(quoted(dir / "disk.obj") + " -o " + quoted(dir / (name + ".pdf")) + " --net-json " +
                         quoted(dir / (name + ".json")) + " --simplify-to-unfold" + kBudget);
@@ -171,6 +178,10 @@ TEST_CASE("--simplify-to-unfold: a ruffled disk the main job segments comes out 
     const double mm = number_after(text, "an approximation of its shape, at most ([0-9.]+) mm from it");
     CHECK(mm == doctest::Approx(distance * diagonal_of(j["mesh"]["vertices"]) * mm_per_unit).epsilon(0.01));
   }
+
+  // Still textured: the PDF paints the image (Cairo writes image dictionaries as plain text).
+  CHECK(read_file(dir / "a.pdf").find("/Subtype /Image") != std::string::npos);
+  CHECK(r.out.find("warning: texture") == std::string::npos);
 
   // Reproducible: the same bytes again.
   REQUIRE(run("b").code == 0);
