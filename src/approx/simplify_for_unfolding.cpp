@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "approx/carried_tree.h"
@@ -136,8 +137,10 @@ class Simplifier {
 
   void stopped_by_clock(const std::string& where) {
     result_.clock_stopped = true;
-    result_.note = "wall-clock safety limit of " + std::to_string(static_cast<long>(std::ceil(options_.time_limit))) +
-                   " s reached " + where + ": the result depends on the machine's speed";
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%.3g", options_.time_limit);
+    result_.note = "wall-clock safety limit of " + std::string(limit) + " s reached " + where +
+                   ": the result depends on the machine's speed";
   }
 
   void report(int round, const State& s) const {

@@ -187,5 +187,12 @@ TEST_CASE("--simplify-to-unfold: a textured ruffled disk the main job segments c
   REQUIRE(run("b").code == 0);
   CHECK(read_file(dir / "a.json") == read_file(dir / "b.json"));
   CHECK(read_file(dir / "a.pdf") == read_file(dir / "b.pdf"));
+
+  // The wall clock is only a safety net, and says so when it acts.
+  const auto cut = run_flowfold(quoted(dir / "disk.obj") + " -o " + quoted(dir / "c.pdf") + " --simplify-to-unfold" +
+                                kBudget + " --approx-time-limit 0.001");
+  INFO(cut.out);
+  CHECK(cut.code == 0);
+  CHECK(cut.out.find("flowfold: warning: simplify: wall-clock safety limit of 0.001 s reached") != std::string::npos);
   fs::remove_all(dir);
 }
