@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--small-iterations")) options.merge_small_iterations = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--tabu-iterations")) tabu_iterations = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--merge-iterations")) options.merge_iterations_per_face = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--reseeds")) options.reseeds = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--reseed-iterations")) options.reseed_iterations_per_face = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--tabu-only")) tabu_only = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--region-iterations")) options.region_iterations_per_face = options.tight_iterations_per_face = std::atof(argv[i + 1]);
   }
@@ -115,8 +117,8 @@ int main(int argc, char** argv) {
     t = now();
     const CompactSegmentResult c = segment_compact(sub.mesh, topo, piece, options);
     report("compact", sub.mesh, topo, c.net, now() - t);
-    std::printf("           %d regions, %d halved, %d split greedily (%.1f s), %d merged of %d tried (%.1f s)%s\n",
-                c.regions, c.splits, c.greedy_regions, c.region_seconds, c.merges, c.merge_attempts, c.merge_seconds,
+    std::printf("           %d regions, %d halved, %d split greedily (%.1f s), %d merged (%d with other seeds) of %d tried (%.1f s)%s\n",
+                c.regions, c.splits, c.greedy_regions, c.region_seconds, c.merges, c.reseeded_merges, c.merge_attempts, c.merge_seconds,
                 c.fallback ? ", some regions without Tabu (out of time)" : "");
   }
   return 0;

@@ -98,6 +98,19 @@ CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, con
   const PieceMergeResult merged = merge_pieces(mesh, topo, out, merge);
   result.merges = merged.merges;
   result.merge_attempts = merged.attempts;
+  // Pieces left with time to spare: their pairs again, each pass with the next seed (CompactSegmentOptions::reseeds).
+  bool out_of_time = merged.out_of_time;
+  merge.iterations_per_face = options.reseed_iterations_per_face;
+  for (int r = 1; r <= options.reseeds && out.pieces.size() > 1 && !out_of_time && (!timed || seconds_left() > 0.0);
+       ++r) {
+    merge.tabu.seed = options.tabu.seed + static_cast<std::uint64_t>(r);
+    merge.time_limit = timed ? std::max(1e-3, seconds_left()) : 0.0;
+    const PieceMergeResult again = merge_pieces(mesh, topo, out, merge);
+    result.merges += again.merges;
+    result.reseeded_merges += again.merges;
+    result.merge_attempts += again.attempts;
+    out_of_time = again.out_of_time;
+  }
   result.merge_seconds = options.time_limit - seconds_left() - result.region_seconds;
   out.overlaps = 0;
   // Never more pieces than the greedy split of the given net (dense scans whose regions Tabu mostly cannot unfold

@@ -2,7 +2,7 @@
 // Segmentation into few compact pieces (issue 20 item 2), for a piece Tabu could not unfold in its budget: the
 // faces are cut into compact regions of about region_faces faces (unfold/region_partition.h), each region is
 // unfolded by Tabu on its own (a region Tabu cannot unfold is split along its best tree, or halved and retried when that overlaps much), then adjacent pieces are
-// merged where Tabu unfolds their union (unfold/piece_merge.h). Out of time, the regions left are split greedily
+// merged where Tabu unfolds their union (unfold/piece_merge.h), pieces still left again with other seeds. Out of time, the regions left are split greedily
 // (unfold/segment.h) along their start trees, without Tabu.
 #include "mesh/mesh.h"
 #include "mesh/topology.h"
@@ -28,6 +28,12 @@ struct CompactSegmentOptions {
   double merge_iterations_per_face = 2.0;  ///< PieceMergeOptions::iterations_per_face
   long merge_small_iterations = 300;       ///< PieceMergeOptions::small_iterations (1 under a tight budget)
   int merge_max_faces = 0;                 ///< unions above this are not tried (0: no limit)
+  /// Pieces left after merging, with time to spare: the pairs are tried again in up to this many passes, each
+  /// with the next seed (seed + 1, + 2) and reseed_iterations_per_face. Whether Tabu unfolds a union is the seed's
+  /// luck more than the budget's: the 2CylinderEngine's 605-face piece stays 3 pieces at 200 iterations per face
+  /// with seed 1 and becomes 1 at 5 with seed 2 (docs/benchmarks.md, session 16).
+  int reseeds = 2;
+  double reseed_iterations_per_face = 5.0;
   double merge_share = 0.3;                ///< of time_limit kept for merging: regions stop using Tabu before
   double time_limit = 30.0;                ///< seconds for everything (<= 0: none); merging stops when spent
   RegionPartitionOptions partition;
@@ -38,7 +44,8 @@ struct CompactSegmentResult {
   int regions = 0;         ///< of the first partition
   int splits = 0;          ///< regions halved because Tabu could not unfold them
   int greedy_regions = 0;  ///< regions split greedily along Tabu's best tree
-  int merges = 0;          ///< pieces merged away
+  int merges = 0;          ///< pieces merged away (the reseeded passes included)
+  int reseeded_merges = 0; ///< of those, by the passes with other seeds
   int merge_attempts = 0;  ///< unions tried
   double region_seconds = 0.0, merge_seconds = 0.0;  ///< time spent unfolding the regions, merging
   /// Out of time, some regions were split greedily along their start tree (no Tabu); when that left more pieces

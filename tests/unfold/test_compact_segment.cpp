@@ -138,3 +138,27 @@ TEST_CASE("segment_compact: small pieces that overlap at every hinge merge with 
     CHECK(check.overlaps == 0);
   }
 }
+
+TEST_CASE("segment_compact: pieces left after merging are tried again with other seeds") {
+  // Whether Tabu unfolds a union depends on its seed: here two pieces no seed-1 attempt joins become one with the
+  // next seed (measured: 2 -> 1 piece; the 2CylinderEngine's 605-face piece at the main job's defaults 4 -> 1).
+  const Mesh mesh = make_spiky_sphere(2, 0.5, 2.0, 3);
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  const Net start = failed_net(mesh, topo);
+  CompactSegmentOptions one_seed = budgeted();
+  one_seed.reseeds = 0;
+  const CompactSegmentResult before = segment_compact(mesh, topo, start, one_seed);
+  const CompactSegmentResult after = segment_compact(mesh, topo, start, budgeted());
+  CAPTURE(before.net.pieces.size());
+  CAPTURE(after.net.pieces.size());
+  CHECK(before.reseeded_merges == 0);
+  CHECK(after.reseeded_merges > 0);
+  CHECK(after.net.pieces.size() + after.reseeded_merges == before.net.pieces.size());
+  const NetCheck check = check_net(mesh, topo, after.net);
+  CHECK(check.ok);
+  CHECK(check.overlaps == 0);
+  std::vector<int> seen(mesh.num_faces(), 0);
+  for (const NetPiece& p : after.net.pieces)
+    for (int f : p.faces) ++seen[f];
+  for (int s : seen) CHECK(s == 1);
+}
