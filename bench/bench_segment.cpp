@@ -2,8 +2,9 @@
 // (a program, not a timed test).
 //   bench_segment MODEL [--tabu S] [--tabu-iterations N] [--ml off|sphere|any] [--tabu-only 1] [--segment S]
 //                 [--region N] [--region-iterations I] [--merge-iterations I] [--small-iterations N] [--seed K]
+//                 [--reseeds N] [--reseed-iterations I] [--write-obj PATH]
 // Unfolds MODEL (read and repaired as the main job reads it, without the scan clean-up; or a generated mesh: hand,
-// genus4, spiky) with Tabu (S seconds, default 10, or N iterations and no clock: the same net every run; --ml: which
+// genus4, genus4x3, spiky; --write-obj saves it for the main job) with Tabu (S seconds, default 10, or N iterations and no clock: the same net every run; --ml: which
 // pieces take the multilevel start, default fast_tabu_options()'s closed spheres), then cuts every
 // piece Tabu left overlapping both ways, the old greedy split (segment_net) and segment_compact (default budget
 // 30 s), and prints per way: pieces, pieces per 500 faces, area-weighted outline / sqrt(area), seconds, and what
@@ -14,6 +15,7 @@
 #include <cstring>
 #include <string>
 
+#include "mesh/obj_writer.h"
 #include "mesh/validate.h"
 #include "mesh/sub_mesh.h"
 #include "mesh/topology.h"
@@ -33,6 +35,7 @@ double now() { return std::chrono::duration<double>(std::chrono::steady_clock::n
 Mesh model(const std::string& name) {
   if (name == "hand") return make_hand(2);
   if (name == "genus4") return make_genus4_plate();
+  if (name == "genus4x3") return make_genus4_plate(3);  // 9 252 faces: issue 20's 10 000-face genus-4 class
   if (name == "spiky") return make_spiky_sphere(4, 0.5, 1.5, 3);
   return load_valid_mesh(name);  // read and repaired as the main job reads it (no scan clean-up)
 }
@@ -56,7 +59,8 @@ void report(const char* way, const Mesh& mesh, const Topology& topo, const Net& 
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: bench_segment MODEL [--tabu S] [--tabu-iterations N] [--ml off|sphere|any] [--tabu-only 1] "
-                         "[--segment S] [--region N] [--region-iterations I] [--merge-iterations I] [--small-iterations N] [--seed K]\n");
+                         "[--segment S] [--region N] [--region-iterations I] [--merge-iterations I] [--small-iterations N] [--seed K] "
+                         "[--reseeds N] [--reseed-iterations I] [--write-obj PATH]\n");
     return 2;
   }
   double tabu_seconds = 10.0;
@@ -64,6 +68,7 @@ int main(int argc, char** argv) {
   long tabu_iterations = 0;             // --tabu-iterations N: Tabu stops after N iterations (no clock), the same net every run
   bool tabu_only = false;               // --tabu-only 1: no segmentation, Tabu's figures only
   std::string multilevel = "default";  // --ml off|sphere|any: which pieces take the multilevel start
+  std::string obj_path;                 // --write-obj PATH: the mesh as read or generated, then exit
   for (int i = 2; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--tabu")) tabu_seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--segment")) options.time_limit = std::atof(argv[i + 1]);
@@ -75,10 +80,16 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--merge-iterations")) options.merge_iterations_per_face = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--reseeds")) options.reseeds = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--reseed-iterations")) options.reseed_iterations_per_face = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--write-obj")) obj_path = argv[i + 1];
     else if (!std::strcmp(argv[i], "--tabu-only")) tabu_only = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--region-iterations")) options.region_iterations_per_face = options.tight_iterations_per_face = std::atof(argv[i + 1]);
   }
   const Mesh whole = model(argv[1]);
+  if (!obj_path.empty()) {
+    write_obj(obj_path, whole, std::string("bench_segment ") + argv[1]);
+    std::printf("%s: %d faces written to %s\n", argv[1], whole.num_faces(), obj_path.c_str());
+    return 0;
+  }
   const Topology whole_topo = build_topology(whole.num_vertices(), whole.faces);
   TabuOptions tabu = fast_tabu_options();
   tabu.seed = options.tabu.seed;

@@ -153,15 +153,16 @@ Mesh make_hand(int scale) {
   return mesh;
 }
 
-Mesh make_genus4_plate() {
-  const int nx = 20, ny = 7, nz = 3;
+Mesh make_genus4_plate(int scale) {
+  const int s = std::max(1, scale);
+  const int nx = 20 * s, ny = 7 * s, nz = 3 * s;
   std::vector<char> occ(static_cast<size_t>(nx) * ny * nz, 1);
   for (int h = 0; h < 4; ++h)
     for (int z = 0; z < nz; ++z)
-      for (int y = 2; y < 5; ++y)
-        for (int x = 2 + 4 * h; x < 5 + 4 * h; ++x) occ[(static_cast<size_t>(z) * ny + y) * nx + x] = 0;
+      for (int y = 2 * s; y < 5 * s; ++y)
+        for (int x = (2 + 4 * h) * s; x < (5 + 4 * h) * s; ++x) occ[(static_cast<size_t>(z) * ny + y) * nx + x] = 0;
   Mesh mesh = make_voxel_surface(nx, ny, nz, occ);
-  taubin_smooth(mesh, 10);
+  taubin_smooth(mesh, 10 * s);
   return mesh;
 }
 

@@ -34,8 +34,8 @@ Mesh make_grid_cube(int k);
 /// limbs overlap.
 Mesh make_hand(int scale = 1);
 
-/// A genus-4 plate: a 20 × 7 × 3 voxel slab with four 3 × 3 holes in a row, Taubin-smoothed (about 1 000
-/// faces). Closed, outward.
-Mesh make_genus4_plate();
+/// A genus-4 plate: a 20 × 7 × 3 voxel slab with four 3 × 3 holes in a row, Taubin-smoothed (1 028 faces at
+/// scale 1; each voxel cut into scale³, 9 252 faces at scale 3). Closed, outward.
+Mesh make_genus4_plate(int scale = 1);
 
 }  // namespace flowfold
