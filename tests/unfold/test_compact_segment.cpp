@@ -1,6 +1,9 @@
 // Segmentation into few compact pieces (unfold/compact_segment.h) against the greedy split along Tabu's tree.
 #include <doctest/doctest.h>
 
+#include <utility>
+#include <vector>
+
 #include "mesh/topology.h"
 #include "unfold/compact_segment.h"
 #include "unfold/hard_meshes.h"
@@ -35,6 +38,27 @@ CompactSegmentOptions budgeted() {
   return o;
 }
 
+// Every piece exact and overlap-free (the independent checker with its brute-force overlap count), every face in one.
+void check_pieces(const Mesh& mesh, const Topology& topo, const Net& net) {
+  const NetCheck check = check_net(mesh, topo, net);
+  CHECK(check.ok);
+  CHECK(check.overlaps == 0);
+  std::vector<int> seen(mesh.num_faces(), 0);
+  for (const NetPiece& p : net.pieces)
+    for (int f : p.faces) ++seen[f];
+  for (int s : seen) CHECK(s == 1);
+}
+
+// The same failed net segmented with `before` and with budgeted(); the second result checked.
+std::pair<CompactSegmentResult, CompactSegmentResult> segment_both(const Mesh& mesh, const CompactSegmentOptions& before) {
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  const Net start = failed_net(mesh, topo);
+  std::pair<CompactSegmentResult, CompactSegmentResult> out{segment_compact(mesh, topo, start, before),
+                                                            segment_compact(mesh, topo, start, budgeted())};
+  check_pieces(mesh, topo, out.second.net);
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("segment_compact: overlap-free pieces, every face once, far fewer and more compact than the greedy split") {
@@ -48,13 +72,7 @@ TEST_CASE("segment_compact: overlap-free pieces, every face once, far fewer and 
     const Net& net = compact.net;
     CHECK(net.method == "segmentation");
     CHECK_FALSE(compact.fallback);
-    const NetCheck check = check_net(mesh, topo, net);  // brute-force overlap count, lengths, tree, orientation
-    CHECK(check.ok);
-    CHECK(check.overlaps == 0);
-    std::vector<int> seen(mesh.num_faces(), 0);
-    for (const NetPiece& p : net.pieces)
-      for (int f : p.faces) ++seen[f];
-    for (int s : seen) CHECK(s == 1);
+    check_pieces(mesh, topo, net);
     // The bound: at most a tenth of the greedy split's pieces (measured: 1 vs 27 on the spiky sphere, 2 vs 66 on the
     // plate; 7 and 7 before small pieces got Tabu iterations, which this bound refuses).
     CHECK(10 * net.pieces.size() <= greedy.pieces.size());
@@ -124,41 +142,24 @@ TEST_CASE("segment_compact: small pieces that overlap at every hinge merge with 
   const Mesh meshes[] = {make_spiky_sphere(2, 0.5, 2.0, 7), make_genus4_plate()};
   for (const Mesh& mesh : meshes) {
     CAPTURE(mesh.num_faces());
-    const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-    const Net start = failed_net(mesh, topo);
     CompactSegmentOptions rigid = budgeted();
     rigid.merge_small_iterations = 1;
-    const CompactSegmentResult before = segment_compact(mesh, topo, start, rigid);
-    const CompactSegmentResult after = segment_compact(mesh, topo, start, budgeted());
+    const auto [before, after] = segment_both(mesh, rigid);
     CAPTURE(before.net.pieces.size());
     CAPTURE(after.net.pieces.size());
     CHECK(after.net.pieces.size() < before.net.pieces.size());
-    const NetCheck check = check_net(mesh, topo, after.net);
-    CHECK(check.ok);
-    CHECK(check.overlaps == 0);
   }
 }
 
 TEST_CASE("segment_compact: pieces left after merging are tried again with other seeds") {
   // Whether Tabu unfolds a union depends on its seed: here two pieces no seed-1 attempt joins become one with the
   // next seed (measured: 2 -> 1 piece; the 2CylinderEngine's 605-face piece at the main job's defaults 4 -> 1).
-  const Mesh mesh = make_spiky_sphere(2, 0.5, 2.0, 3);
-  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
-  const Net start = failed_net(mesh, topo);
   CompactSegmentOptions one_seed = budgeted();
   one_seed.reseeds = 0;
-  const CompactSegmentResult before = segment_compact(mesh, topo, start, one_seed);
-  const CompactSegmentResult after = segment_compact(mesh, topo, start, budgeted());
+  const auto [before, after] = segment_both(make_spiky_sphere(2, 0.5, 2.0, 3), one_seed);
   CAPTURE(before.net.pieces.size());
   CAPTURE(after.net.pieces.size());
   CHECK(before.reseeded_merges == 0);
   CHECK(after.reseeded_merges > 0);
   CHECK(after.net.pieces.size() + after.reseeded_merges == before.net.pieces.size());
-  const NetCheck check = check_net(mesh, topo, after.net);
-  CHECK(check.ok);
-  CHECK(check.overlaps == 0);
-  std::vector<int> seen(mesh.num_faces(), 0);
-  for (const NetPiece& p : after.net.pieces)
-    for (int f : p.faces) ++seen[f];
-  for (int s : seen) CHECK(s == 1);
 }
