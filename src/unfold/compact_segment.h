@@ -31,9 +31,9 @@ struct CompactSegmentOptions {
   /// Pieces left after merging, with time to spare: the pairs are tried again in up to this many passes, each
   /// with the next seed (seed + 1, + 2, ...) and reseed_iterations_per_face. Whether Tabu unfolds a union is the
   /// seed's luck more than the budget's: the 2CylinderEngine's 605-face piece stays 3 pieces at 200 iterations per
-  /// face with seed 1 and becomes 1 at 5 with seed 2; from other Tabu nets it needs up to 8 passes, and 2 or 3
-  /// pieces may be left (docs/benchmarks.md, session 16).
-  int reseeds = 8;
+  /// face with seed 1 and becomes 1 at 5 with seed 2; from five Tabu nets of the engine, 8 passes leave 1 extra
+  /// piece on three of them, 16 none (docs/benchmarks.md, session 16).
+  int reseeds = 16;
   double reseed_iterations_per_face = 5.0;
   double merge_share = 0.3;                ///< of time_limit kept for merging: regions stop using Tabu before
   double time_limit = 30.0;                ///< seconds for everything (<= 0: none); merging stops when spent

@@ -144,6 +144,7 @@ TEST_CASE("segment_compact: small pieces that overlap at every hinge merge with 
     CAPTURE(mesh.num_faces());
     CompactSegmentOptions rigid = budgeted();
     rigid.merge_small_iterations = 1;
+    rigid.reseeds = 0;  // session 13's merging, before the reseeded passes too
     const auto [before, after] = segment_both(mesh, rigid);
     CAPTURE(before.net.pieces.size());
     CAPTURE(after.net.pieces.size());
