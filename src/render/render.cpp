@@ -139,10 +139,6 @@ void draw_label(cairo_t* cr, TextCache& cache, const Label& l, const TextStyle& 
   cairo_restore(cr);
 }
 
-/// A halo's reach around a label's glyphs, per mm of its cap height: a stroke's width of clear texture round
-/// each digit, narrow enough that neighbouring ids' halos seldom meet.
-constexpr double kHaloPerCapHeight = 0.2;
-
 /// Draws one page in mm (the caller has set the transform). Model ink is clipped to the page's content
 /// area, decorations to its printable area: nothing reaches the margins.
 /// Where face `t.glued_to` lies when unfolded across the tab's base (so its texture continues onto the tab):

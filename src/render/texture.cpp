@@ -211,7 +211,7 @@ TexturePainter::TexturePainter(const Mesh& mesh, const ResourceLimits& resource_
   for (size_t mi = 0; mi < mesh.materials.size(); ++mi) {
     const Material& m = mesh.materials[mi];
     const bool embedded = !m.texture_bytes.empty();
-    if (!used[mi] || (!embedded && m.texture_path.empty())) {
+    if (!used[mi] || !m.has_texture()) {
       surfaces_.push_back(nullptr);
       continue;
     }

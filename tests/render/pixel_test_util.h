@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "layout/sheets.h"
+#include "render/text_shaping.h"
 
 namespace flowfold::testing {
 
@@ -27,13 +28,13 @@ inline bool close(const Rgb& a, const Rgb& b, int tol) {
   return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
 }
 
-/// True when page point `p` (mm) lies in an edge id's box grown by the reach of its halo (a fifth of its cap
-/// height, render.cpp) and `slack` mm of antialiasing: where its digits and halo may cover what is under them.
+/// True when page point `p` (mm) lies in an edge id's box grown by the reach of its halo (kHaloPerCapHeight of
+/// its cap height) and `slack` mm of antialiasing: where its digits and halo may cover what is under them.
 inline bool under_edge_id(const Page& page, const Vec2& p, double slack = 0.1) {
   for (const Label& l : page.labels) {
     if (l.kind != LabelKind::EdgeId) continue;
     const Vec2 u(std::cos(l.angle_rad), std::sin(l.angle_rad)), n(-u.y(), u.x());
-    const double reach = 0.2 * l.height + slack;
+    const double reach = kHaloPerCapHeight * l.height + slack;
     const Vec2 d = p - l.center;
     if (std::abs(d.dot(u)) <= l.max_width / 2 + reach && std::abs(d.dot(n)) <= l.height / 2 + reach) return true;
   }
