@@ -54,6 +54,20 @@ struct Fitted {
   Box box;
 };
 
+/// An edge id's box at `at` on its edge (direction u, n the side it goes to), `gap` mm off the edge: reading
+/// along the edge, or across it (reading away from the edge), which on an edge shorter than the id's width
+/// keeps it within the edge's own reach, out of its neighbours' way.
+Box id_box(const Vec2& at, const Vec2& u, const Vec2& n, double gap, bool across, double w, double h) {
+  if (!across) return text_box(at + n * gap, u, n, w, h);
+  const Vec2 up(-n.y(), n.x());  // the baseline n, its left side up: the text not mirrored
+  return text_box(at + n * (gap + w / 2) - up * (h / 2), n, up, w, h);
+}
+
+Fitted id_fitted(const std::string& text, const Box& box, double w, double h) {
+  const Vec2 dir = (box[1] - box[0]).normalized();
+  return {{text, 0.5 * (box[0] + box[2]), dir, h, w * 1.05, LabelKind::EdgeId}, box};
+}
+
 /// Fits a label of `text` into `region` (convex) clear of the boxes `avoid`: baseline along u, text up
 /// along n, bottom edge on the line through `base` pushed up by `lift` × height + `lift_fixed`. Shrinks
 /// from `start` down to `smallest` (never below it).
@@ -61,8 +75,7 @@ template <class Clear>
 std::optional<Fitted> fit_label(const std::string& text, const Vec2& base, const Vec2& u, const Vec2& n, double start,
                                 double smallest, double lift, double lift_fixed, const std::vector<Vec2>& region,
                                 const Clear& clear) {
-  for (double h = std::max(start, smallest);; h *= 0.85) {
-    if (h < smallest * 0.999) h = smallest;
+  for (double h = std::max(start, smallest);; h = std::max(h * 0.85, smallest)) {
     const double w = estimate_text_width(text, h);
     const Vec2 bottom = base + n * (lift * h + lift_fixed);
     const Box box = text_box(bottom, u, n, w, h);
@@ -98,8 +111,8 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
       for (int k = 0; k < 3; ++k) lo = lo.cwiseMin(t[k]), hi = hi.cwiseMax(t[k]), edge_sum += (t[(k + 1) % 3] - t[k]).norm();
     const double cell = std::max(edge_sum / std::max<double>(1, 3.0 * d.faces.size()), 0.5);
     lo -= Vec2(1, 1), hi += Vec2(1, 1);
-    PolygonGrid lines(lo, hi, cell), labels(lo, hi, cell);
-    for (const Segment& seg : d.cuts) lines.add(line_ink(seg, 0.15));
+    PolygonGrid lines(lo, hi, cell), cut_lines(lo, hi, cell), labels(lo, hi, cell);
+    for (const Segment& seg : d.cuts) lines.add(line_ink(seg, 0.15)), cut_lines.add(line_ink(seg, 0.15));
     for (const FoldLine& f : d.folds) lines.add(line_ink(f.line, 0.15));
     auto centre_on_piece = [&](const Box& box) {
       const Vec2 c = 0.5 * (box[0] + box[2]);
@@ -109,6 +122,12 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
     auto clear_inside = [&](const Box& box) {
       const std::vector<Vec2> b = polygon(box);
       return !lines.overlaps(b) && !labels.overlaps(b) && centre_on_piece(box);
+    };
+    // Over folds but clear of cuts and ids: a fold's thin dashes through a number leave it readable, and it
+    // stays whole on the piece (a cut through it leaves part of it on the scrap).
+    auto clear_of_cuts = [&](const Box& box) {
+      const std::vector<Vec2> b = polygon(box);
+      return !cut_lines.overlaps(b) && !labels.overlaps(b) && centre_on_piece(box);
     };
     // Over lines but clear of every other id: a number across a fold still reads, two numbers on each other not.
     auto clear_of_labels = [&](const Box& box) { return !labels.overlaps(polygon(box)) && centre_on_piece(box); };
@@ -205,18 +224,21 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
       const Vec2 u = (B - A) / len, n_in(-u.y(), u.x());
       for (double h = std::max(std::min(3.0, 0.25 * len), floor_h);; h = std::max(h * 0.85, floor_h)) {
         const double w = estimate_text_width(text, h);
-        for (double gap : gaps)
-          for (double t : {0.5, 0.35, 0.65, 0.2, 0.8, 0.05, 0.95}) {
-            const Vec2 bottom = A + (B - A) * t + n_in * gap;
-            const Box box = text_box(bottom, u, n_in, w, h);
-            if (clear(box))
-              return Fitted{{text, bottom + n_in * (h / 2), u, h, w * 1.05, LabelKind::EdgeId}, box};
-          }
+        // Along the edge first; at the floor also across it, for an edge shorter than its id.
+        for (bool across : {false, true}) {
+          if (across && (h > floor_h || len > w)) continue;
+          for (double gap : gaps)
+            for (double t : {0.5, 0.35, 0.65, 0.2, 0.8, 0.05, 0.95}) {
+              const Box box = id_box(A + (B - A) * t, u, n_in, gap, across, w, h);
+              if (clear(box)) return id_fitted(text, box, w, h);
+            }
+        }
         if (h <= floor_h) return std::nullopt;
       }
     };
     // Just outside the cut, clear of the piece, its tabs and the ids already out there, with a leader when
-    // it stands off the edge.
+    // it stands off the edge. A side with a tab too small for its id has it just beyond the tab (no leader:
+    // it would cross the tab's cut), where the tab points to it.
     auto fit_outside = [&](const IdSlot& slot) -> bool {
       const GluedEdge& ge = glued_.glued[slot.glued];
       const Vec2 A = ge.base[slot.side][0] * s, B = ge.base[slot.side][1] * s;
@@ -225,28 +247,35 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
       const Vec2 u = (B - A) / len, n_out(u.y(), -u.x());
       const std::string text = edge_id_text(slot.glued + 1);
       const double w = estimate_text_width(text, floor_h);
-      for (double gap : {0.3, 0.9, 1.8, 3.0})
-        for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) {
-          const Vec2 at = A + (B - A) * t, bottom = at + n_out * gap;
-          const Box box = text_box(bottom, -u, n_out, w, floor_h);
-          const Box clear = grown(box, 0.25);
-          const std::vector<Vec2> poly(clear.begin(), clear.end());
-          if (grids[p].overlaps(poly) || tab_grids[p].overlaps(poly)) continue;
-          const bool leader = gap > 0.5;
-          if (leader) {
-            const Vec2 from = at + n_out * 0.05, to = bottom - n_out * 0.25;
-            const Vec2 side = u * 0.1;
-            const std::vector<Vec2> line = {from - side, from + side, to + side, to - side};
-            if (grids[p].overlaps(line) || tab_grids[p].overlaps(line)) continue;
-            drafts[p].leaders.push_back({at, bottom});
+      const auto& tab = tab_of[slot.glued][slot.side];
+      const double beyond = tab ? tab->height + 0.3 : 0.0;
+      const std::vector<double> gaps = tab ? std::vector<double>{beyond, beyond + 0.6}
+                                           : std::vector<double>{0.3, 0.9, 1.8, 3.0};
+      for (bool across : {false, true}) {
+        if (across && len > w) continue;
+        for (double gap : gaps)
+          for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) {
+            const Vec2 at = A + (B - A) * t;
+            const Box box = id_box(at, -u, n_out, gap, across, w, floor_h);
+            const Box clear = grown(box, 0.25);
+            const std::vector<Vec2> poly(clear.begin(), clear.end());
+            if (grids[p].overlaps(poly) || tab_grids[p].overlaps(poly)) continue;
+            const Vec2 foot = at + n_out * gap;
+            if (!tab && gap > 0.5) {
+              const Vec2 from = at + n_out * 0.05, to = foot - n_out * 0.25;
+              const Vec2 side = u * 0.1;
+              const std::vector<Vec2> line = {from - side, from + side, to + side, to - side};
+              if (grids[p].overlaps(line) || tab_grids[p].overlaps(line)) continue;
+              drafts[p].leaders.push_back({at, foot});
+            }
+            tab_grids[p].add(poly);
+            labels.add(polygon(box));  // off the piece, as the tabs' ids
+            drafts[p].labels.push_back(id_fitted(text, box, w, floor_h).label);
+            drafts[p].extra_ink.insert(drafts[p].extra_ink.end(), box.begin(), box.end());
+            ++sheets_.ids_outside;
+            return true;
           }
-          tab_grids[p].add(poly);
-          labels.add(polygon(box));  // off the piece, as the tabs' ids
-          drafts[p].labels.push_back({text, bottom + n_out * (floor_h / 2), -u, floor_h, w * 1.05, LabelKind::EdgeId});
-          drafts[p].extra_ink.insert(drafts[p].extra_ink.end(), box.begin(), box.end());
-          ++sheets_.ids_outside;
-          return true;
-        }
+      }
       return false;
     };
     std::vector<IdSlot> rest, last;
@@ -260,7 +289,9 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
     for (const IdSlot& slot : last) {
       ++crowded[p];
       ++sheets_.ids_crowded;
-      if (const auto fit = fit_in_piece(slot, clear_of_labels, {0.25, 0.6, 1.2, 2.0, 3.0, 4.5})) {
+      auto fit = fit_in_piece(slot, clear_of_cuts, {0.25, 0.6, 1.2, 2.0, 3.0, 4.5});
+      if (!fit) fit = fit_in_piece(slot, clear_of_labels, {0.25, 0.6, 1.2, 2.0, 3.0, 4.5});
+      if (fit) {
         drafts[p].labels.push_back(fit->label);
         labels.add(polygon(fit->box));
         continue;
