@@ -237,8 +237,9 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
       }
     };
     // Just outside the cut, clear of the piece, its tabs and the ids already out there, with a leader when
-    // it stands off the edge. A side with a tab too small for its id has it just beyond the tab (no leader:
-    // it would cross the tab's cut), where the tab points to it.
+    // it stands off the cut; along the edge, else across it (reading away from it). A side whose tab is too
+    // small for its id has it beyond the tab, its leader (if any) from the tab's height: the tab points to
+    // it and no line crosses the tab.
     auto fit_outside = [&](const IdSlot& slot) -> bool {
       const GluedEdge& ge = glued_.glued[slot.glued];
       const Vec2 A = ge.base[slot.side][0] * s, B = ge.base[slot.side][1] * s;
@@ -248,25 +249,22 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
       const std::string text = edge_id_text(slot.glued + 1);
       const double w = estimate_text_width(text, floor_h);
       const auto& tab = tab_of[slot.glued][slot.side];
-      const double beyond = tab ? tab->height + 0.3 : 0.0;
-      const std::vector<double> gaps = tab ? std::vector<double>{beyond, beyond + 0.6}
-                                           : std::vector<double>{0.3, 0.9, 1.8, 3.0};
-      for (bool across : {false, true}) {
-        if (across && len > w) continue;
-        for (double gap : gaps)
+      const double start = tab ? tab->height : 0.0;
+      for (bool across : {false, true})
+        for (double gap : {0.3, 0.9, 1.8, 3.0, 4.5})
           for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) {
             const Vec2 at = A + (B - A) * t;
-            const Box box = id_box(at, -u, n_out, gap, across, w, floor_h);
+            const Box box = id_box(at, -u, n_out, start + gap, across, w, floor_h);
             const Box clear = grown(box, 0.25);
             const std::vector<Vec2> poly(clear.begin(), clear.end());
             if (grids[p].overlaps(poly) || tab_grids[p].overlaps(poly)) continue;
-            const Vec2 foot = at + n_out * gap;
-            if (!tab && gap > 0.5) {
-              const Vec2 from = at + n_out * 0.05, to = foot - n_out * 0.25;
+            const Vec2 foot = at + n_out * (start + gap);
+            if (gap > 0.5) {
+              const Vec2 from = at + n_out * (start + 0.05), to = foot - n_out * 0.25;
               const Vec2 side = u * 0.1;
               const std::vector<Vec2> line = {from - side, from + side, to + side, to - side};
               if (grids[p].overlaps(line) || tab_grids[p].overlaps(line)) continue;
-              drafts[p].leaders.push_back({at, foot});
+              drafts[p].leaders.push_back({at + n_out * start, foot});
             }
             tab_grids[p].add(poly);
             labels.add(polygon(box));  // off the piece, as the tabs' ids
@@ -275,7 +273,6 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
             ++sheets_.ids_outside;
             return true;
           }
-      }
       return false;
     };
     std::vector<IdSlot> rest, last;
