@@ -1,0 +1,118 @@
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "layout/layout.h"
+#include "layout/layout_test_nets.h"
+#include "mesh/decimate.h"
+#include "mesh/validate.h"
+#include "render/text_outline.h"
+#include "support/test_models.h"
+
+using namespace flowfold;
+using namespace flowfold::testing;
+
+namespace {
+
+/// The ink of a label as printed: the box of its glyph outlines in the label's own frame (centre, angle).
+struct InkBox {
+  Vec2 center, along, up;
+  double x0, x1, y0, y1;
+};
+
+InkBox ink_box(const Label& l) {
+  const Vec2 along(std::cos(l.angle_rad), std::sin(l.angle_rad)), up(-along.y(), along.x());
+  InkBox b{l.center, along, up, INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (const auto& loop : label_outlines(l, "DejaVu Sans"))
+    for (const Vec2& p : loop) {
+      const Vec2 q = p - l.center;
+      b.x0 = std::min(b.x0, along.dot(q)), b.x1 = std::max(b.x1, along.dot(q));
+      b.y0 = std::min(b.y0, up.dot(q)), b.y1 = std::max(b.y1, up.dot(q));
+    }
+  return b;
+}
+
+/// The segment a-b meets the box shrunk by `inset` mm (Liang-Barsky clipping in the box's frame).
+bool crosses(const InkBox& b, const Segment& s, double inset) {
+  const Vec2 pa = s.a - b.center, pb = s.b - b.center;
+  const Vec2 p(b.along.dot(pa), b.up.dot(pa)), d = Vec2(b.along.dot(pb), b.up.dot(pb)) - p;
+  double t0 = 0, t1 = 1;
+  const double lo[2] = {b.x0 + inset, b.y0 + inset}, hi[2] = {b.x1 - inset, b.y1 - inset};
+  for (int axis = 0; axis < 2; ++axis) {
+    if (lo[axis] >= hi[axis]) return false;
+    if (std::abs(d[axis]) < 1e-12) {
+      if (p[axis] < lo[axis] || p[axis] > hi[axis]) return false;
+      continue;
+    }
+    double a = (lo[axis] - p[axis]) / d[axis], c = (hi[axis] - p[axis]) / d[axis];
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a), t1 = std::min(t1, c);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+struct IdCounts {
+  int ids = 0, over_cuts = 0, over_lines = 0, below_floor = 0, crowded = 0;
+};
+
+/// Every edge id of `sheets`: how many have a cut line (piece or tab outline) through their ink, how many
+/// any drawn line (cut or fold), and how many are below the 6 pt floor.
+IdCounts count_ids(const Sheets& sheets) {
+  IdCounts c;
+  const double floor_cap = 6 * 25.4 / 72 * 0.729;  // DejaVu Sans digits: 0.729 of the font size
+  for (const Page& page : sheets.pages)
+    for (const Label& l : page.labels) {
+      if (l.kind != LabelKind::EdgeId) continue;
+      ++c.ids;
+      if (l.height < floor_cap - 1e-9) ++c.below_floor;
+      const InkBox box = ink_box(l);
+      // 0.05 mm in: a line that only grazes the digits' outer edge still leaves them readable.
+      auto through = [&](const Segment& s) { return crosses(box, s, 0.05); };
+      const bool cut = std::any_of(page.cuts.begin(), page.cuts.end(), through);
+      const bool fold = std::any_of(page.folds.begin(), page.folds.end(), [&](const FoldLine& f) { return through(f.line); });
+      c.over_cuts += cut;
+      c.over_lines += cut || fold;
+    }
+  c.crowded = sheets.ids_crowded;
+  return c;
+}
+
+/// A real model decimated to `faces` (what `--faces auto` keeps at A4), unfolded and laid out at the defaults.
+Sheets default_sheets(const std::string& path, int faces) {
+  DecimateOptions d;
+  d.target_faces = faces;
+  const Mesh mesh = decimate_mesh(load_valid_mesh(path), d);
+  LayoutOptions o;
+  o.title = path;
+  return layout_sheets(mesh, tabu_net(mesh), o);
+}
+
+}  // namespace
+
+TEST_CASE("edge ids on fine real meshes at the defaults: few with a line through them, none below the floor") {
+  // Measured (session 17) with the placement before it, ids with a cut / any line through them: the bunny
+  // 5 / 22 of 284, the spider 7 / 12 of 334, 3DSMaxExport 95 / 331 of 1 402; with it 0 / 11, 1 / 6, 20 / 182.
+  struct Case {
+    const char* rel;
+    int faces;
+    double max_over_cuts, max_over_lines;  // fractions of the ids
+  };
+  for (const Case& k : {Case{"bunny/bunny.obj", 282, 0.008, 0.055},
+                        Case{"assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj", 320, 0.01, 0.027},
+                        Case{"assimp-testmodels/root/usr/share/assimp/models/STL/3DSMaxExport.STL", 1358, 0.03, 0.18}}) {
+    const std::string path = flowfold::test::fetched_model_or_skip(k.rel);
+    if (path.empty()) continue;
+    CAPTURE(k.rel);
+    const IdCounts c = count_ids(default_sheets(path, k.faces));
+    MESSAGE(std::string(k.rel) << ": " << c.ids << " ids, " << c.over_cuts << " with a cut through them, "
+                               << c.over_lines << " with a line, " << c.crowded << " reported crowded");
+    CHECK(c.ids > 0);
+    CHECK(c.below_floor == 0);
+    CHECK(c.over_cuts <= k.max_over_cuts * c.ids);
+    CHECK(c.over_lines <= k.max_over_lines * c.ids);
+    // The run reports every id it could not keep clear of lines: at least those found here.
+    CHECK(c.crowded >= c.over_lines);
+  }
+}
