@@ -252,16 +252,19 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
       const double start = tab ? tab->height : 0.0;
       for (bool across : {false, true})
         for (double gap : {0.3, 0.9, 1.8, 3.0, 4.5})
+          for (double turn : {0.0, 0.7, -0.7})
           for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) {
+            if (turn != 0 && gap < 1) continue;
             const Vec2 at = A + (B - A) * t;
-            const Box box = id_box(at, -u, n_out, start + gap, across, w, floor_h);
+            const Vec2 n_off = n_out * std::cos(turn) + u * std::sin(turn), u_off(-n_off.y(), n_off.x());
+            const Box box = id_box(at + n_out * start, -u_off, n_off, gap, across, w, floor_h);
             const Box clear = grown(box, 0.25);
             const std::vector<Vec2> poly(clear.begin(), clear.end());
             if (grids[p].overlaps(poly) || tab_grids[p].overlaps(poly)) continue;
-            const Vec2 foot = at + n_out * (start + gap);
+            const Vec2 foot = at + n_out * start + n_off * gap;
             if (gap > 0.5) {
-              const Vec2 from = at + n_out * (start + 0.05), to = foot - n_out * 0.25;
-              const Vec2 side = u * 0.1;
+              const Vec2 from = at + n_out * start + n_off * 0.05, to = foot - n_off * 0.25;
+              const Vec2 side = u_off * 0.1;
               const std::vector<Vec2> line = {from - side, from + side, to + side, to - side};
               if (grids[p].overlaps(line) || tab_grids[p].overlaps(line)) continue;
               drafts[p].leaders.push_back({at + n_out * start, foot});
