@@ -93,7 +93,7 @@ Sheets default_sheets(const std::string& path, int faces) {
 
 TEST_CASE("edge ids on fine real meshes at the defaults: few with a line through them, none below the floor") {
   // Measured (session 17) with the placement before it, ids with a cut / any line through them: the bunny
-  // 5 / 22 of 284, the spider 7 / 12 of 334, 3DSMaxExport 95 / 331 of 1 402; with it 0 / 11, 1 / 6, 20 / 182.
+  // 5 / 22 of 284, the spider 7 / 12 of 334, 3DSMaxExport 95 / 331 of 1 402; with it 0 / 11, 1 / 6, 15 / 161.
   struct Case {
     const char* rel;
     int faces;
