@@ -174,9 +174,14 @@ std::string enlarged_text(double enlarged) {
 
 // The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
 // they were made, the worst distance, time, the files written.
+Vec3 extent(const Mesh& mesh) {
+  const BoundingBox bb = bounding_box(mesh.positions);
+  return bb.empty() ? Vec3(0, 0, 0) : Vec3(bb.max - bb.min);
+}
+
 void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r, const FaceBudgetReport& budget,
                    const std::string& flattened, double min_edge, double enlarged, const SheetsWritten& sheets,
-                   const std::string& written) {
+                   const std::string& written, const LayoutOptions& layout) {
   std::vector<std::string> parts;
   const size_t pieces = r.net.pieces.size();
   std::string head = std::to_string(mesh.num_faces()) + " faces, " + plural(static_cast<long>(pieces), "piece") + ", " +
@@ -210,9 +215,10 @@ void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcom
     char buf[64];
     std::snprintf(buf, sizeof buf, " in %.2f s", budget.seconds);
     const std::string cleaned = budget.cleanup.summary();
+    const std::string detail = enlarged > 0 ? "" : more_detail(budget, layout, extent(mesh), sheets.scale);
     parts.push_back("decimated from " + grouped(budget.from) + " to " + grouped(budget.to) + " faces" + buf +
                     (cleaned.empty() ? "" : " after it " + cleaned) +
-                    (budget.suggestion.empty() || enlarged > 0 ? "" : " (" + budget.suggestion + ", --faces all keeps every face)"));
+                    (detail.empty() ? "" : " (" + detail + ", --faces all keeps every face)"));
   }
   if (sheets.scale > 0) {
     char buf[160];
@@ -264,26 +270,40 @@ struct Run {
   std::vector<std::string> job_notes;  ///< Job::notes, first on the title block
 };
 
-// The title block's notes for `run`: what was done to the model, what decimation and enlarging did.
-std::vector<std::string> round_notes(const Run& run, double min_edge) {
-  std::vector<std::string> notes = run.job_notes;
-  if (run.budget.decimated)
-    notes.push_back("decimated from " + grouped(run.budget.from) + " to " + grouped(run.budget.to) +
-                    " faces to be cut by hand" +
-                    (run.budget.cleanup.changed() ? " (" + run.budget.cleanup.summary() + ")" : "") +
-                    (run.budget.suggestion.empty() || run.enlarged > 0 ? "" : "; more detail: " + run.budget.suggestion) +
-                    ", --faces all keeps every face");
+// The title block's notes for `run`: what was done to the model, what decimation and enlarging did. The
+// decimation's note names a size for more detail at the scale the layout finds (`at_scale`): fitted to the
+// page, the scale the decimation assumed is an estimate (openscad's wing: 0.39 where the layout found 0.86).
+struct RoundNotes {
+  std::vector<std::string> fixed;
+  std::vector<ScaledNote> at_scale;
+};
+RoundNotes round_notes(const Run& run, const LayoutOptions& layout, double min_edge) {
+  RoundNotes notes{run.job_notes, {}};
+  if (run.budget.decimated) {
+    const std::string head = "decimated from " + grouped(run.budget.from) + " to " + grouped(run.budget.to) +
+                             " faces to be cut by hand" +
+                             (run.budget.cleanup.changed() ? " (" + run.budget.cleanup.summary() + ")" : "");
+    const std::string tail = ", --faces all keeps every face";
+    if (run.enlarged > 0)
+      notes.fixed.push_back(head + tail);
+    else
+      notes.at_scale.push_back([head, tail, budget = run.budget, layout, ext = extent(run.mesh)](double scale) {
+        const std::string detail = more_detail(budget, layout, ext, scale);
+        return head + (detail.empty() ? "" : "; more detail: " + detail) + tail;
+      });
+  }
   if (run.enlarged > 0) {
     char buf[64];
     std::snprintf(buf, sizeof buf, ", for edges of %.0f mm", min_edge);
-    notes.push_back(enlarged_text(run.enlarged) + buf);
+    notes.fixed.push_back(enlarged_text(run.enlarged) + buf);
   }
   return notes;
 }
 
 void lay_out(Run& run, const SheetPlan& plan, const LayoutCliOptions& layout, double min_edge = 0) {
-  run.sheets = lay_out_sheets(run.mesh, run.result.net, plan, layout, round_notes(run, min_edge),
-                              approximation_deviation(run.mesh, run.result));
+  const RoundNotes notes = round_notes(run, plan.layout, min_edge);
+  run.sheets = lay_out_sheets(run.mesh, run.result.net, plan, layout, notes.fixed,
+                              approximation_deviation(run.mesh, run.result), notes.at_scale);
 }
 
 // Glued edges with a tab that a sheet should reach (issue 18: 95 %): rounds below it are not taken for their
@@ -631,7 +651,7 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     if (!args->out.empty()) sheets = write_laid_out_sheets(run.sheets, mesh, used, args->layout);
     if (!global.quiet)
       print_summary(args->path, mesh, result, budget, flattened, args->faces.min_edge, run.enlarged, sheets,
-                    written_part(sheets, others));
+                    written_part(sheets, others), used.layout);
     return result.net.overlaps == 0 ? kExitOk : kExitIncomplete;
   };
 }

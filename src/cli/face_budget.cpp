@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "cli/lengths.h"
 #include "core/error.h"
@@ -11,6 +12,8 @@
 #include "mesh/decimate.h"
 #include "mesh/scan_cleanup.h"
 #include "mesh/small_handles.h"
+#include "mesh/sub_mesh.h"
+#include "mesh/topology.h"
 #include "mesh/validate.h"
 
 namespace flowfold::cli {
@@ -90,6 +93,80 @@ Mesh decimated_for_paper(const Mesh& source, int target, double& angle, bool thi
   return decimated(out, target, angle, kShortEdge);
 }
 
+// A part decimated with the rest keeps the faces its shape's error asks for, not those its size on paper
+// allows: assimp's spider.obj keeps 22 faces on each eye, a cap 8 mm across, and their edges (2.6 mm) carry
+// neither a tab nor an id. A part whose median printed edge stays under this share of --min-edge is decimated
+// again on its own, to the count --min-edge gives it.
+constexpr double kSmallPartEdge = 0.5;
+// Parts of at most this many faces are left as they are (a box's 12 faces keep their corners).
+constexpr int kSmallPartFaces = 12;
+
+// `part` decimated towards `target` keeping nothing but its surface: on a part a few millimetres across, the
+// features `decimated` keeps (a boundary's corners, UV seams, 60° bends) are what hold its faces (the spider's
+// eyes: a cap bordered by 12 edges stays at 22 faces). Its corners are its own vertices (half-edge
+// collapses), so each takes the UV and material of a face of `part` round that vertex: a seam's two sides
+// blur into one on a face or two, which at this size nobody sees.
+Mesh decimated_shape_only(const Mesh& part, int target) {
+  DecimateOptions d;
+  d.target_faces = target;
+  d.max_aspect = kMaxAspect;
+  d.best_effort = true;
+  Mesh out = decimate_mesh(part, d);
+  std::map<std::array<double, 3>, std::pair<int, int>> corner_at;  // position -> (face, corner) of `part`
+  for (int f = 0; f < part.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = part.corner(f, k);
+      corner_at.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, std::make_pair(f, k));
+    }
+  out.materials = part.materials;
+  if (part.has_uv()) out.corner_uv.resize(out.num_faces());
+  for (int f = 0; f < out.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = out.corner(f, k);
+      const auto it = corner_at.find({p.x(), p.y(), p.z()});
+      if (it == corner_at.end()) continue;  // not reached: every vertex is one of part's
+      const auto [from, corner] = it->second;
+      if (k == 0 && from < static_cast<int>(part.face_material.size())) out.face_material[f] = part.face_material[from];
+      if (part.has_uv()) out.corner_uv[f][k] = part.corner_uv[from][corner];
+    }
+  ValidateOptions repair;
+  validate_mesh(out, repair);
+  return out;
+}
+
+// `mesh` with each part (connected component) whose median edge printed at `scale` is under kSmallPartEdge ×
+// `min_edge` decimated alone towards that edge; `mesh` itself when no part is. Parts keep their order.
+Mesh small_parts_thinned(const Mesh& mesh, double scale, double min_edge, double angle) {
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  std::vector<int> component;
+  const int count = face_components(topo, component);
+  std::vector<std::vector<int>> parts(count);
+  for (int f = 0; f < mesh.num_faces(); ++f) parts[component[f]].push_back(f);
+  Mesh out;
+  out.source_path = mesh.source_path;
+  out.materials = mesh.materials;
+  bool thinned = false;
+  for (const std::vector<int>& faces : parts) {
+    SubMesh part = extract_faces(mesh, faces);
+    const double printed = median_edge_length(part.mesh) * scale;
+    const int n = part.mesh.num_faces();
+    if (n > kSmallPartFaces && printed > 0 && printed < kSmallPartEdge * min_edge) {
+      const int target = std::max(4, static_cast<int>(n * std::pow(printed / (kAim * min_edge), 2)));
+      double part_angle = angle;
+      Mesh fewer = decimated(part.mesh, target, part_angle);
+      if (fewer.num_faces() > 2 * target) fewer = decimated_shape_only(part.mesh, target);
+      if (fewer.num_faces() < n) {
+        thinned = true;
+        part.mesh = std::move(fewer);
+      }
+    }
+    append_faces(out, part.mesh);
+  }
+  if (!thinned) return mesh;
+  for (int f = 0; f < out.num_faces(); ++f) out.face_id[f] = out.face_polygon[f] = f;
+  return out;
+}
+
 // A model denser than this is first decimated once to an intermediate count (kCoarseFactor times the first
 // round's target, at least kCoarseFaces), which later rounds start from: on the 201 031-face Stanford dragon
 // each decimation of the whole mesh takes 7-10 s.
@@ -113,14 +190,18 @@ const Mesh& prepared_source(const Mesh& mesh, const FaceBudgetOptions& o, int fi
   return shared.mesh;
 }
 
-// Printed extent along the size option's axis, the one a suggestion names (mm at `scale`).
-std::string size_option(const LayoutOptions& layout, const Mesh& mesh, double scale, double factor) {
-  const BoundingBox bb = bounding_box(mesh.positions);
-  const Vec3 ext = bb.max - bb.min;
+// The size option that prints a model of bounding-box extent `ext` `factor` times larger than at `scale` (mm
+// per model unit), rounded up to 10 mm, on the axis a user would grow.
+std::string size_option(const LayoutOptions& layout, const Vec3& ext, double scale, double factor) {
   const char* name = "--height";
   double printed = ext.y() * scale;
+  // Fitted to the page, a model lying flat (openscad's wing: 2.8 mm high, 152 mm long) would be told
+  // "--height 10mm" for more detail, which reads as smaller: its longest side says what grows.
+  const bool flat = ext.y() < 0.5 * ext.maxCoeff();
   if (layout.size_mode == SizeMode::Width) name = "--width", printed = ext.x() * scale;
-  if (layout.size_mode == SizeMode::Longest) name = "--longest", printed = ext.maxCoeff() * scale;
+  const bool fitted = layout.size_mode == SizeMode::Fit || layout.size_mode == SizeMode::Scale;
+  if (layout.size_mode == SizeMode::Longest || (flat && fitted))
+    name = "--longest", printed = ext.maxCoeff() * scale;
   const double mm = std::ceil(printed * factor / 10.0) * 10.0;
   return std::string(name) + " " + std::to_string(static_cast<long>(mm)) + "mm";
 }
@@ -211,6 +292,11 @@ double expected_scale(const Mesh& mesh, const LayoutOptions& layout) {
   return std::sqrt(kFitCoverage * w * h / area);
 }
 
+std::string more_detail(const FaceBudgetReport& report, const LayoutOptions& layout, const Vec3& extent, double scale) {
+  if (!report.decimated || !(scale > 0) || !(report.detail_factor > 0)) return "";
+  return size_option(layout, extent, scale, report.detail_factor) + " keeps about " + grouped(report.detail_faces);
+}
+
 Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const LayoutOptions& layout,
                        FaceBudgetReport& report, DecimationSource& shared, const RoundRequest& request) {
   const double known_scale = request.known_scale;
@@ -248,15 +334,16 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
     out = decimated_for_paper(source, target, angle, o.faces == "auto" && request.thin_knots, report.cleanup);
   }
   report.floored = o.faces == "auto" && out.num_faces() > 1.05 * target;
+  if (o.faces == "auto") out = small_parts_thinned(out, scale, o.min_edge, angle);
   report.feature_angle = angle;
   report.decimated = out.num_faces() < mesh.num_faces();
   report.to = out.num_faces();
   report.seconds = shared.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - round_start).count();
-  if (report.decimated && scale > 0) {
+  if (report.decimated) {
     // Twice the size keeps about four times the faces (edges scale with the size).
-    const double factor = std::min(2.0, std::sqrt(double(mesh.num_faces()) / report.to));
-    const long kept = std::min<long>(mesh.num_faces(), std::lround(report.to * factor * factor / 10.0) * 10);
-    report.suggestion = size_option(layout, mesh, scale, factor) + " keeps about " + grouped(kept);
+    report.detail_factor = std::min(2.0, std::sqrt(double(mesh.num_faces()) / report.to));
+    report.detail_faces = std::min<long>(mesh.num_faces(),
+                                         std::lround(report.to * report.detail_factor * report.detail_factor / 10.0) * 10);
   }
   if (!report.decimated) return mesh;
   return out;

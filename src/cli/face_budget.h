@@ -38,10 +38,17 @@ struct FaceBudgetReport {
   /// The decimater stopped short of the count --min-edge asked for (kept features, or many small parts of
   /// a few faces each): fewer faces cannot be had this way, and a larger size is the way to longer edges.
   bool floored = false;
-  std::string suggestion;        ///< e.g. "--height 300mm keeps about 2 560": a size with more detail
+  /// More detail: printed this many times larger, about `detail_faces` faces are kept (more_detail says it).
+  double detail_factor = 0;
+  long detail_faces = 0;
   double feature_angle = 0;      ///< the sharp-edge angle the decimation kept (180: no bend)
   ScanCleanupReport cleanup;     ///< debris dropped and pinholes closed before decimating (`auto` only)
 };
+
+/// "--height 300mm keeps about 2 560": the size option that prints a model of bounding-box `extent` (model
+/// units) report.detail_factor times larger than at `scale` (mm per model unit, the one the sheets were laid
+/// out at), or "" when nothing was decimated.
+std::string more_detail(const FaceBudgetReport& report, const LayoutOptions& layout, const Vec3& extent, double scale);
 
 /// The paper scale (mm per model unit) the sheets will have, known before unfolding: from the size option,
 /// or without one an estimate of the page-fitting scale from the surface area (nets of buildable face

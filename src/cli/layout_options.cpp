@@ -227,12 +227,14 @@ SheetPlan plan_sheets(const LayoutCliOptions& o, const std::string& out_path, co
 }
 
 Sheets lay_out_sheets(const Mesh& mesh, const Net& net, const SheetPlan& plan, const LayoutCliOptions& o,
-                      const std::vector<std::string>& notes, double approximation_deviation) {
+                      const std::vector<std::string>& notes, double approximation_deviation,
+                      const std::vector<ScaledNote>& notes_at_scale) {
   LayoutOptions lo = plan.layout;
   lo.title = !o.title.empty() ? o.title
              : !mesh.source_path.empty() ? std::filesystem::path(mesh.source_path).stem().string()
                                          : std::string();
   lo.notes = notes;
+  lo.notes_at_scale = notes_at_scale;
   lo.approximation_deviation = approximation_deviation;
   Sheets sheets = layout_sheets_for_cli(mesh, net, lo);
   const int guide_pages = guide_page_count(sheets, plan.guide);

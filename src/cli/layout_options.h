@@ -79,8 +79,10 @@ struct SheetsWritten {
 /// `approximation_deviation` (model units, 0 = exact) is stated there in mm at the printed size.
 /// \throw UsageError for values that only this net makes impossible, OutputError when writing fails.
 /// The two halves of write_sheets: the layout (and the checks that need it), then the files.
+/// `notes_at_scale` come after `notes`, written at the scale the layout finds.
 Sheets lay_out_sheets(const Mesh& mesh, const Net& net, const SheetPlan& plan, const LayoutCliOptions& o,
-                      const std::vector<std::string>& notes = {}, double approximation_deviation = 0);
+                      const std::vector<std::string>& notes = {}, double approximation_deviation = 0,
+                      const std::vector<ScaledNote>& notes_at_scale = {});
 SheetsWritten write_laid_out_sheets(const Sheets& sheets, const Mesh& mesh, const SheetPlan& plan,
                                     const LayoutCliOptions& o);
 

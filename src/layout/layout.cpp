@@ -180,6 +180,8 @@ void Layouter::title_block(Page& page, double scale_mm, int num_pieces, double t
                    format_size(opt_.approximation_deviation * scale_mm) + " mm from it at this size",
                x0 + 2, y += kNoteRow, 2.2, LabelKind::Note, r.width() - 4);
   for (const std::string& note : opt_.notes) left_label(note, x0 + 2, y += kNoteRow, 2.2, LabelKind::Note, r.width() - 4);
+  for (const auto& note : opt_.notes_at_scale)
+    left_label(note(scale_mm), x0 + 2, y += kNoteRow, 2.2, LabelKind::Note, r.width() - 4);
   // Scale bar: 50 mm with end ticks, then the legend items, wrapped to the width.
   y += 5.5;
   double x = x0 + 3;

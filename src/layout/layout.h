@@ -3,6 +3,7 @@
 // (layout/split.h), each piece scaled, given glue tabs and edge ids, folds classified and turned onto its
 // minimal-area box, packed onto as few pages as possible (by boxes, layout/box_packing.h, or by outlines,
 // layout/nesting.h), a title block on page 1. Everything in millimetres; see layout/sheets.h for the result.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@
 #include "unfold/net.h"
 
 namespace flowfold {
+
+/// A title block line whose text needs the printed scale (mm per model unit).
+using ScaledNote = std::function<std::string(double scale_mm)>;
 
 /// How the model's size on paper is chosen.
 enum class SizeMode {
@@ -79,6 +83,9 @@ struct LayoutOptions {
   Packing packing = Packing::Fewest;
   std::string title;          ///< model name for the title block
   std::vector<std::string> notes;  ///< more lines in the title block, e.g. how the model was decimated
+  /// Lines after `notes` whose text needs the scale the layout finds (mm per model unit), e.g. a size to
+  /// print at for more detail: a page-fitted scale is only estimated before laying out.
+  std::vector<ScaledNote> notes_at_scale;
   /// Model units; > 0: the unfolded shape is an approximation of the model, at most this far from it, which
   /// the title block states in mm at the printed size.
   double approximation_deviation = 0;

@@ -111,7 +111,9 @@ class Layouter {
   Draft orient(const Draft& d) const;
   void title_block(Page& page, double scale_mm, int num_pieces, double top) const;
   int move_title_off_empty_first_page(double& top);
-  int note_lines() const { return static_cast<int>(opt_.notes.size()) + (opt_.approximation_deviation > 0); }
+  int note_lines() const {
+    return static_cast<int>(opt_.notes.size() + opt_.notes_at_scale.size()) + (opt_.approximation_deviation > 0);
+  }
   void place_pieces(const std::vector<Draft>& pieces);
   void pack(const std::vector<Draft>& pieces, BoxRule rule);
   void add_piece_to_page(Page& page, const Draft& piece_drawing, int piece, const Pose& pose) const;

@@ -32,4 +32,17 @@ SubMesh extract_faces(const Mesh& mesh, std::vector<int> faces) {
   return sub;
 }
 
+void append_faces(Mesh& mesh, const Mesh& part) {
+  const int base = mesh.num_vertices();
+  mesh.positions.insert(mesh.positions.end(), part.positions.begin(), part.positions.end());
+  for (int f = 0; f < part.num_faces(); ++f) {
+    const Triangle& t = part.faces[f];
+    mesh.faces.push_back({t[0] + base, t[1] + base, t[2] + base});
+    mesh.face_id.push_back(part.face_id[f]);
+    mesh.face_polygon.push_back(f < static_cast<int>(part.face_polygon.size()) ? part.face_polygon[f] : f);
+    mesh.face_material.push_back(f < static_cast<int>(part.face_material.size()) ? part.face_material[f] : -1);
+    if (part.has_uv()) mesh.corner_uv.push_back(part.corner_uv[f]);
+  }
+}
+
 }  // namespace flowfold

@@ -18,4 +18,8 @@ struct SubMesh {
 
 SubMesh extract_faces(const Mesh& mesh, std::vector<int> faces);
 
+/// Appends `part`'s vertices and faces (with their face data) to `mesh`, after what it holds. Both carry UVs
+/// or neither; `part`'s materials are `mesh`'s (same indices).
+void append_faces(Mesh& mesh, const Mesh& part);
+
 }  // namespace flowfold
