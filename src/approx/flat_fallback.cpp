@@ -96,9 +96,9 @@ int free_flat_faces_where_needed(const Mesh& mesh, const TabuOptions& tabu, cons
         o.flat = std::make_shared<const FlatRegions>(without_regions(flat, region_ids(in_overlaps)));
       }
       // With flat faces still locked, give up as soon as the locked run would (policy.cpp): the last stage is quick.
-      // A cut across that does not solve the piece is left sooner still, after a tenth of the stall rule's seconds.
+      // A cut across that does not solve the piece is left sooner still, after a tenth of the stall rule's floor.
       if (stage != Stage::kFreeAll && o.stall_factor > 0) o.stall_factor = std::max<long>(1, o.stall_factor / 5);
-      if (cuts_across(stage)) o.stall_seconds = tabu.stall_seconds / 10;
+      if (cuts_across(stage)) o.stall_min_work = tabu.stall_min_work / 10;
       if (tabu.time_limit > 0) {
         const double left = tabu.time_limit - seconds_since(t0);
         const double stages_left = 2.0 * double(failing.size() - i) - (stage == Stage::kFreeAll ? 1 : 0);

@@ -30,9 +30,9 @@ struct UnfoldPolicyOptions {
   long step_max_iterations = 0;      ///< Tabu iterations per reverse step (0: none; set for reproducible runs)
   /// Whatever the time budget, a flow step's Tabu on a piece of n faces stops after this × n iterations (0: no
   /// cap; with step_max_iterations the smaller wins). Tabu's stall rule gives up after stall_factor · n
-  /// iterations without a gain, but only after stall_seconds of wall clock: on a piece of a few faces whose
-  /// overlaps are forced (a fan whose angles add up to more than 2π) that floor alone was millions of
-  /// iterations per step. Pieces of thousands of faces never reach the cap within their time share.
+  /// iterations without a gain, but only after stall_min_work: on a piece of a few faces whose
+  /// overlaps are forced (a fan whose angles add up to more than 2π) that floor, when it was 2 s of wall
+  /// clock, was millions of iterations per step. Pieces of thousands of faces never reach the cap within their time share.
   long step_iterations_per_face = 1000;
   /// Keep the model's flat faces whole (unfold/flat_regions.h): Tabu never cuts inside one, and only a piece that
   /// has no such net within the budget is unfolded again with its flat faces free (the notes say so).

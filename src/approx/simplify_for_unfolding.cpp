@@ -109,14 +109,14 @@ class Simplifier {
     return next;
   }
 
-  // Tabu within `max_iterations`; the stall rule counts iterations only (no stall_seconds), and the clock is there
-  // only as the safety net: a run it ends is reported.
+  // Tabu within `max_iterations`; the stall rule without its floor (the rounds' budgets are a few iterations
+  // per face), and the clock is there only as the safety net: a run it ends is reported.
   void unfold(State& state, const Topology& topo, std::vector<int> start, int round, long max_iterations) {
     TabuOptions tabu = fast_tabu_options();
     tabu.seed = options_.seed + static_cast<std::uint64_t>(round);
     tabu.start_parent = std::move(start);
     tabu.max_iterations = max_iterations;
-    tabu.stall_seconds = 0.0;
+    tabu.stall_min_work = 0;
     tabu.time_limit = options_.time_limit > 0.0 ? std::max(1e-3, options_.time_limit - seconds_since(t0_)) : 0.0;
     TabuResult r = tabu_unfold(state.mesh, topo, tabu);
     result_.iterations += r.iterations;

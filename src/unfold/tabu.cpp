@@ -88,6 +88,13 @@ class Solver {
     }
   }
 
+  // What the stall rule's floor counts: faces placed, plus kWorkPerIteration for each iteration's own cost
+  // (finding the partner, the climb, updating the overlap index). Measured with both cores busy: openscad's
+  // wing at 150 faces, 6.5 faces placed an iteration, ran 55 000 iterations a second; a 40-face saddle fan,
+  // 255 an iteration, 5 500: about 14 µs an iteration and 0.65 µs a face placed.
+  static constexpr long kWorkPerIteration = 20;
+  long stall_work(long iterations) const { return faces_placed_ + kWorkPerIteration * iterations; }
+
   TabuResult run() {
     start_ = Clock::now();
     TabuResult result;
@@ -106,13 +113,13 @@ class Solver {
     auto next_report = start_;
     piece_best_ = piece_count_;
     long last_gain = 0;                 // iteration at which some piece's best count last fell
-    auto last_gain_time = start_;
+    long work_at_gain = 0;              // stall_work() then
     while (index_->total() > 0) {
       if (opt_.max_iterations > 0 && iterations >= opt_.max_iterations) break;
       const auto now = Clock::now();
       if (opt_.time_limit > 0 && seconds_since_start(now) >= opt_.time_limit) break;
       if (opt_.stall_factor > 0 && iterations - last_gain >= opt_.stall_factor * overlapping_piece_faces_ &&
-          (opt_.time_limit <= 0 || std::chrono::duration<double>(now - last_gain_time).count() >= opt_.stall_seconds)) {
+          stall_work(iterations) - work_at_gain >= opt_.stall_min_work) {
         result.stalled = true;
         break;
       }
@@ -129,7 +136,7 @@ class Solver {
         piece_best_[c] = piece_count_[c];
         result.longest_stall = std::max(result.longest_stall, iterations - 1 - last_gain);
         last_gain = iterations;
-        if (opt_.stall_factor > 0 && opt_.time_limit > 0) last_gain_time = Clock::now();
+        work_at_gain = stall_work(iterations);
       }
       if (index_->total() < run_best) {
         run_best = index_->total();
@@ -684,7 +691,9 @@ TabuOptions fast_tabu_options() {
   o.swap_max_faces = 5000;
   // Solved runs of the bench models went at most 2.2·n iterations without a gain (docs/benchmarks.md).
   o.stall_factor = 50;
-  o.stall_seconds = 2.0;
+  // About 1.3 s with both cores busy here (the wing at 150 faces: 75 000 iterations; the saddle fan: 7 300),
+  // where the floor was 2 s of wall clock: counted, so that it is the same on every machine and load.
+  o.stall_min_work = 2000000;
   // Torus 19 722: 3/5 -> 5/5 solved in 60 s; bumpy 20 480: 112 -> 90 s over 5 seeds (docs/benchmarks.md, "Session 5").
   o.neutral_side_limit = 500;
   // The limit also once the move in hand adds at most 2: bumpy 20 480 18.5 -> 12.7 s, torus 19 722 10.7 -> 7.4 s

@@ -87,11 +87,12 @@ struct TabuOptions {
   /// kept up to date; the same moves either way, so this is only there to measure the difference.
   bool rebuild_order = false;
   /// Stall rule: stop when no piece's best overlap count has improved for stall_factor · n iterations, n the
-  /// faces of the pieces that still overlap (and, only when time_limit > 0, for at least stall_seconds of
-  /// wall clock too, so fast small pieces get a fair chance). 0 = off. Iteration-only runs never read the
-  /// clock for it, so they stay deterministic.
+  /// faces of the pieces that still overlap, and for at least stall_min_work of work (faces placed, plus 20
+  /// an iteration: so fast small pieces get a fair chance). 0 = off. Counted, never read on the clock, so a
+  /// run that stalls is the same on every machine and load (a floor of 2 s of wall clock made openscad's wing
+  /// stall after 48 002 or 77 809 iterations in two runs, and print different sheets).
   long stall_factor = 0;
-  double stall_seconds = 0.0;
+  long stall_min_work = 0;
   /// A worsening move (no improving one was found) that adds more than this many overlaps is not made; the
   /// iteration then changes nothing. 0 = every such move is made (the paper).
   int worsen_limit = 0;

@@ -170,7 +170,7 @@ TEST_CASE("auto on a piece whose overlaps are forced: the flows' Tabu steps stop
   const Mesh mesh = make_saddle_fan();
   const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
   UnfoldPolicyOptions options = budgeted("auto", 2000);
-  options.approx_time_limit = 30;  // timed, as the CLI runs: Tabu's stall rule would wait stall_seconds per step
+  options.approx_time_limit = 30;  // timed, as the CLI runs: Tabu's stall rule would wait its floor per step
   options.step_max_iterations = 0;
   const UnfoldOutcome r = unfold_mesh(mesh, topo, options);
   REQUIRE(r.overlap_free);

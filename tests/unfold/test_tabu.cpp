@@ -78,12 +78,16 @@ TEST_CASE("the stall rule stops Tabu well before the budget on a piece that cann
     TabuOptions opt = fast_tabu_options();
     REQUIRE(opt.stall_factor > 0);
     opt.seed = 7;
-    opt.time_limit = 0;  // iterations only: the stall rule must not read the clock
+    // Iterations only, then with a time limit as the CLI runs: the stall rule never reads the clock, so
+    // both stop at the same iteration.
+    opt.time_limit = repeat == 0 ? 0 : 600;
     opt.max_iterations = budget;
+    opt.stall_min_work = 200000;  // a tenth of the default's: this fan places 255 faces an iteration
     const TabuResult r = tabu_unfold(mesh, topo, opt);
     CHECK(r.stalled);
     CHECK_FALSE(r.overlap_free);
     CHECK(r.iterations >= opt.stall_factor * mesh.num_faces());  // not before the stretch was over
+    CHECK(r.faces_placed + 20 * r.iterations >= opt.stall_min_work);  // nor before its floor
     CHECK(r.iterations < budget / 10);
     CHECK(r.longest_stall >= opt.stall_factor * mesh.num_faces());
     const NetCheck check = check_net(mesh, topo, r.net);
@@ -93,7 +97,7 @@ TEST_CASE("the stall rule stops Tabu well before the budget on a piece that cann
     CHECK(check.overlaps == r.overlaps);  // the best net's count is exact
     CHECK(r.overlaps > 0);
     if (repeat == 0) first_iterations = r.iterations;
-    else CHECK(r.iterations == first_iterations);  // deterministic for a seed and an iteration budget
+    else CHECK(r.iterations == first_iterations);  // deterministic for a seed, with or without a time limit
   }
 }
 
