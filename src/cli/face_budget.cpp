@@ -119,7 +119,8 @@ Mesh decimated_shape_only(const Mesh& part, int target) {
       corner_at.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, std::make_pair(f, k));
     }
   out.materials = part.materials;
-  if (part.has_uv()) out.corner_uv.resize(out.num_faces());
+  const Eigen::Vector2f none = Eigen::Vector2f::Zero();
+  if (part.has_uv()) out.corner_uv.assign(out.num_faces(), {none, none, none});
   for (int f = 0; f < out.num_faces(); ++f)
     for (int k = 0; k < 3; ++k) {
       const Vec3& p = out.corner(f, k);
