@@ -1,21 +1,13 @@
 #include "approx/approximate.h"
 
 #include <algorithm>
-#include <chrono>
 
 #include "approx/hausdorff.h"
 #include "approx/prim_tree.h"
+#include "core/clock.h"
 #include "unfold/tabu.h"
 
 namespace flowfold {
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-}  // namespace
 
 ApproximateResult unfold_by_approximation(const Mesh& mesh, const Topology& topo, const ApproximateOptions& options) {
   const auto t0 = Clock::now();

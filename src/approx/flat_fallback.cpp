@@ -1,13 +1,13 @@
 #include "approx/flat_fallback.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <numeric>
 
 #include "approx/sub_mesh.h"
+#include "core/clock.h"
 #include "mesh/topology.h"
 #include "unfold/flat_region_split.h"
 #include "unfold/overlap_index.h"
@@ -16,9 +16,6 @@
 namespace flowfold {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // The regions of `flat` that the overlapping faces of `net` (a one-piece net of `mesh`) belong to, each with its
 // overlapping faces, by region id.

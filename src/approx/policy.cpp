@@ -1,13 +1,13 @@
 #include "approx/policy.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "approx/approximate.h"
 #include "approx/flat_fallback.h"
 #include "approx/hausdorff.h"
 #include "approx/sub_mesh.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "unfold/compact_segment.h"
 #include "unfold/tabu.h"
@@ -15,9 +15,6 @@
 namespace flowfold {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // CCF2 first (the paper's recommendation), then the others, best approximation quality (AEF) early.
 const std::vector<FlowKind>& auto_flow_order() {

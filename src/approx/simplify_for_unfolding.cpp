@@ -1,7 +1,6 @@
 #include "approx/simplify_for_unfolding.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -9,6 +8,7 @@
 #include "approx/carried_tree.h"
 #include "approx/hausdorff.h"
 #include "approx/local_edits.h"
+#include "core/clock.h"
 #include "unfold/net_check.h"
 #include "unfold/overlap_index.h"
 #include "unfold/tabu.h"
@@ -16,9 +16,6 @@
 namespace flowfold {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // The faces of `net` (a net of `mesh`) that overlap another face of their piece.
 std::vector<int> overlapping_faces(const Mesh& mesh, const Net& net) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,6 +14,7 @@
 #include "approx/policy.h"
 #include "bench/corpus.h"
 #include "core/atomic_file.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "mesh/decimate.h"
 #include "mesh/topology.h"
@@ -83,8 +83,6 @@ void validate_options(const BenchOptions& o) {
   if (o.out_dir.empty()) throw UsageError("no results folder (-o)");
 }
 
-using Clock = std::chrono::steady_clock;
-
 // One run: unfold, then count the net only when the independent checker agrees.
 BenchRow evaluate(const Mesh& mesh, const Topology& topo, const RunSpec& spec, const BenchOptions& o, BenchRow row) {
   UnfoldPolicyOptions p;
@@ -105,7 +103,7 @@ BenchRow evaluate(const Mesh& mesh, const Topology& topo, const RunSpec& spec, c
   try {
     out = unfold_mesh(mesh, topo, p);
   } catch (const Error& e) {
-    row.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    row.seconds = seconds_since(t0);
     row.reason = e.what();
     return row;
   } catch (const std::bad_alloc&) {

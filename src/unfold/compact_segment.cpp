@@ -1,9 +1,9 @@
 #include "unfold/compact_segment.h"
 
 #include <algorithm>
-#include <chrono>
 #include <deque>
 
+#include "core/clock.h"
 #include "unfold/face_set_unfold.h"
 #include "unfold/piece_merge.h"
 #include "unfold/segment.h"
@@ -11,8 +11,6 @@
 namespace flowfold {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // A small region Tabu left overlapping, split greedily along Tabu's best tree (segment_net on that region alone).
 std::vector<NetPiece> greedy_pieces(const Mesh& mesh, const Topology& topo, const FaceSetNet& set, Net& out) {
@@ -37,7 +35,7 @@ std::vector<NetPiece> greedy_pieces(const Mesh& mesh, const Topology& topo, cons
 CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, const Net& net,
                                      const CompactSegmentOptions& options) {
   const auto t0 = Clock::now();
-  auto seconds_left = [&] { return options.time_limit - std::chrono::duration<double>(Clock::now() - t0).count(); };
+  auto seconds_left = [&] { return options.time_limit - seconds_since(t0); };
   const bool timed = options.time_limit > 0.0;
   CompactSegmentResult result;
   Net& out = result.net;

@@ -1,17 +1,15 @@
 #include "unfold/piece_merge.h"
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 #include <set>
 
+#include "core/clock.h"
 #include "unfold/face_set_unfold.h"
 
 namespace flowfold {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct Border {
   int a = -1, b = -1;                        // pieces, a < b
@@ -72,9 +70,7 @@ void join_trees(const Net& net, const std::array<int, 2>& hinge, std::vector<int
 
 PieceMergeResult merge_pieces(const Mesh& mesh, const Topology& topo, Net& net, const PieceMergeOptions& options) {
   const auto t0 = Clock::now();
-  auto seconds_left = [&] {
-    return options.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
-  };
+  auto seconds_left = [&] { return options.time_limit - seconds_since(t0); };
   PieceMergeResult result;
   std::vector<long> serial(net.pieces.size());  // a piece's identity: a merged piece is a new one
   for (std::size_t k = 0; k < serial.size(); ++k) serial[k] = static_cast<long>(k);
