@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -19,6 +18,7 @@
 #include "cli/layout_options.h"
 #include "cli/output_path.h"
 #include "cli/unfold_options.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "mesh/decimate.h"
 #include "mesh/obj_writer.h"
@@ -47,12 +47,12 @@ struct UnfoldArgs {
 // A progress line on a terminal, only once the run has taken more than a second; cleared at the end.
 class ProgressLine {
  public:
-  explicit ProgressLine(bool enabled) : enabled_(enabled), t0_(std::chrono::steady_clock::now()) {}
+  explicit ProgressLine(bool enabled) : enabled_(enabled), t0_(Clock::now()) {}
   ~ProgressLine() { clear(); }
   ProgressCallback callback() {
     if (!enabled_) return {};
     return [this](const std::string& stage, double fraction, const std::string& detail) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+      const double s = seconds_since(t0_);
       if (s < 1.0) return;
       shown_ = true;
       if (fraction >= 0)
@@ -71,7 +71,7 @@ class ProgressLine {
  private:
   bool enabled_;
   bool shown_ = false;
-  std::chrono::steady_clock::time_point t0_;
+  Clock::time_point t0_;
 };
 
 // How Tabu's pieces were finished, e.g. "40 by Tabu, 3 by ccf2 (1 approximated), 2 segmented into 7": Tabu

@@ -1,12 +1,12 @@
 #include "cli/face_budget.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
 #include "cli/lengths.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "layout/paper.h"
 #include "mesh/decimate.h"
@@ -178,7 +178,7 @@ constexpr int kCoarseFactor = 8;
 // The shared source, made on the first round: cleaned (auto), then decimated to the intermediate count.
 const Mesh& prepared_source(const Mesh& mesh, const FaceBudgetOptions& o, int first_target, DecimationSource& shared) {
   if (shared.ready) return shared.mesh;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   shared.ready = true;
   shared.feature_angle = DecimateOptions{}.feature_angle;
   // A scan's debris and pinholes would each stay on paper (a piece, an outline to cut round) and stop the
@@ -187,7 +187,7 @@ const Mesh& prepared_source(const Mesh& mesh, const FaceBudgetOptions& o, int fi
   const int coarse = std::max(kCoarseFaces, kCoarseFactor * first_target);
   if (shared.mesh.num_faces() > kCoarseAbove && coarse < shared.mesh.num_faces() / 2)
     shared.mesh = decimated(shared.mesh, coarse, shared.feature_angle);
-  shared.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  shared.seconds = seconds_since(t0);
   return shared.mesh;
 }
 
@@ -321,7 +321,7 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   }
   if (target >= mesh.num_faces()) return mesh;
   const Mesh& source = prepared_source(mesh, o, target, shared);
-  const auto round_start = std::chrono::steady_clock::now();  // the shared work is counted once, below
+  const auto round_start = Clock::now();  // the shared work is counted once, below
   report.cleanup = shared.cleanup;
   double angle = std::max(request.feature_angle, shared.feature_angle);  // from where the shared decimation served
   Mesh out = decimated_for_paper(source, target, angle, o.faces == "auto" && request.thin_knots, report.cleanup);
@@ -339,7 +339,7 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   report.feature_angle = angle;
   report.decimated = out.num_faces() < mesh.num_faces();
   report.to = out.num_faces();
-  report.seconds = shared.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - round_start).count();
+  report.seconds = shared.seconds + seconds_since(round_start);
   if (report.decimated) {
     // Twice the size keeps about four times the faces (edges scale with the size).
     report.detail_factor = std::min(2.0, std::sqrt(double(mesh.num_faces()) / report.to));

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/clock.h"
 #include "core/random.h"
 #include "unfold/initial_tree.h"
 #include "unfold/multilevel_start.h"
@@ -19,8 +20,6 @@
 namespace flowfold {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The tabu list: the last m (face, old parent) pairs; a move of `face` back onto `old parent` is tabu.
 class TabuList {
