@@ -1,16 +1,14 @@
 #include "approx/flat_fallback.h"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <memory>
-#include <numeric>
 
 #include "approx/sub_mesh.h"
 #include "core/clock.h"
 #include "mesh/topology.h"
 #include "unfold/flat_region_split.h"
-#include "unfold/overlap_index.h"
+#include "unfold/net_overlap_index.h"
 #include "unfold/seam_polish.h"
 
 namespace flowfold {
@@ -20,11 +18,7 @@ namespace {
 // The regions of `flat` that the overlapping faces of `net` (a one-piece net of `mesh`) belong to, each with its
 // overlapping faces, by region id.
 std::vector<RegionCut> regions_in_overlaps(const Mesh& mesh, const Net& net, const FlatRegions& flat) {
-  std::vector<int> all(mesh.num_faces());
-  std::iota(all.begin(), all.end(), 0);
-  double cell = mean_edge_length(mesh);
-  if (!(cell > 0.0) || !std::isfinite(cell)) cell = 1.0;
-  const OverlapIndex index(all, net.corners, std::vector<int>(all.size(), 0), cell);
+  const OverlapIndex index = net_overlap_index(mesh, net);
   std::map<int, std::vector<int>> faces;
   for (int f : index.overlapping_faces())
     if (flat.region[f] >= 0) faces[flat.region[f]].push_back(f);

@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 
 #include "approx/carried_tree.h"
 #include "approx/hausdorff.h"
 #include "approx/local_edits.h"
 #include "core/clock.h"
 #include "unfold/net_check.h"
-#include "unfold/overlap_index.h"
+#include "unfold/net_overlap_index.h"
 #include "unfold/tabu.h"
 
 namespace flowfold {
@@ -19,14 +18,7 @@ namespace {
 
 // The faces of `net` (a net of `mesh`) that overlap another face of their piece.
 std::vector<int> overlapping_faces(const Mesh& mesh, const Net& net) {
-  std::vector<int> all(mesh.num_faces()), piece(mesh.num_faces(), 0);
-  std::iota(all.begin(), all.end(), 0);
-  for (int p = 0; p < static_cast<int>(net.pieces.size()); ++p)
-    for (int f : net.pieces[p].faces) piece[f] = p;
-  double cell = mean_edge_length(mesh) * net.scale;
-  if (!(cell > 0.0) || !std::isfinite(cell)) cell = 1.0;
-  const OverlapIndex index(all, net.corners, piece, cell);
-  std::vector<int> faces = index.overlapping_faces();
+  std::vector<int> faces = net_overlap_index(mesh, net).overlapping_faces();
   std::sort(faces.begin(), faces.end());
   return faces;
 }

@@ -11,7 +11,7 @@
 #include "mesh/topology.h"
 #include "unfold/net_check.h"
 #include "unfold/net_json.h"
-#include "unfold/overlap_index.h"
+#include "unfold/net_overlap_index.h"
 
 namespace flowfold {
 
@@ -201,15 +201,7 @@ LoadedNet read_net_json(const std::string& path) {
   co.count_overlaps = false;  // counted below with the index, O(n log n) instead of O(n²)
   const NetCheck check = check_net(mesh, topo, net, co);
   if (!check.ok) r.fail("not a valid net: " + check.problems.front());
-  std::vector<int> piece_of(n, -1), all(n);
-  double edge_sum = 0;
-  for (size_t p = 0; p < net.pieces.size(); ++p)
-    for (int f : net.pieces[p].faces) piece_of[f] = static_cast<int>(p);
-  for (int f = 0; f < n; ++f) {
-    all[f] = f;
-    for (int k = 0; k < 3; ++k) edge_sum += (net.corners[f][(k + 1) % 3] - net.corners[f][k]).norm();
-  }
-  const OverlapIndex index(all, net.corners, piece_of, std::max(edge_sum / (3.0 * n), 1e-12));
+  const OverlapIndex index = net_overlap_index(mesh, net);
   if (index.total() > 0) {
     const int f = index.overlapping_faces().front(), g = index.partners(f).front();
     r.fail("not a valid net: " + std::to_string(index.total()) + " overlapping face pair(s), e.g. faces " +
