@@ -154,6 +154,27 @@ Raster rasterise(const NestShape& shape, double angle, double cell, double gap, 
   return r;
 }
 
+/// A turn in which the shape's ink fits a `w` × `h` area when none of the nesting's turns does (a long thin
+/// piece along the page's diagonal, which would otherwise be tiled over pages it leaves mostly empty): the
+/// turn of the most slack, searched in steps of a quarter degree over half a turn; nullopt when none fits.
+std::optional<double> fitting_turn(const NestShape& shape, double w, double h) {
+  constexpr int kSteps = 720;
+  std::optional<double> best;
+  double best_slack = 0;
+  for (int k = 0; k < kSteps; ++k) {
+    const double angle = kPi * k / kSteps, c = std::cos(angle), s = std::sin(angle);
+    Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+    for (const auto& part : shape.parts)
+      for (const Vec2& p : part) {
+        const Vec2 t = turned(p, c, s);
+        lo = lo.cwiseMin(t), hi = hi.cwiseMax(t);
+      }
+    const double slack = std::min(w - (hi.x() - lo.x()), h - (hi.y() - lo.y()));
+    if (slack > best_slack) best_slack = slack, best = angle;
+  }
+  return best;
+}
+
 /// One page's grid: occupied cells and, per cell, how many free cells run from it to the right.
 struct Bin {
   Rect area;
@@ -334,10 +355,19 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, 
   const int g = static_cast<int>(std::ceil(opt.gap / opt.cell - 1e-9));
   // With the search, rasters for twice the turns: the even ones are the plain turns.
   const int step = opt.search ? 2 : 1;
+  const Bin empty_first(first, opt.cell), empty_other(other, opt.cell);
   std::vector<std::vector<Raster>> rasters(shapes.size());
-  for (size_t i = 0; i < shapes.size(); ++i)
+  auto fits_empty = [&](const Raster& r) { return r.w <= empty_other.W && r.h <= empty_other.H; };
+  for (size_t i = 0; i < shapes.size(); ++i) {
     for (int k = 0; k < turns * step; ++k)
       rasters[i].push_back(rasterise(shapes[i], 2 * kPi * k / (turns * step), opt.cell, opt.gap, g));
+    if (std::any_of(rasters[i].begin(), rasters[i].end(), fits_empty)) continue;
+    // The same turns, started from one that fits (two cells short of the page: the raster rounds up).
+    const auto start = fitting_turn(shapes[i], (empty_other.W - 2) * opt.cell, (empty_other.H - 2) * opt.cell);
+    if (!start) continue;
+    for (int k = 0; k < turns * step; ++k)
+      rasters[i][k] = rasterise(shapes[i], *start + 2 * kPi * k / (turns * step), opt.cell, opt.gap, g);
+  }
   auto sorted_by = [&](auto key) {
     std::vector<int> order(shapes.size());
     std::iota(order.begin(), order.end(), 0);
@@ -345,7 +375,6 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, 
     return order;
   };
   const std::vector<int> by_ink = sorted_by([&](int i) { return double(rasters[i][0].cells); });
-  const Bin empty_first(first, opt.cell), empty_other(other, opt.cell);
   std::optional<NestResult> plain = nest_in_order(rasters, by_ink, step, empty_first, empty_other, opt.max_bins);
   if (!plain) {
     NestResult over;

@@ -26,6 +26,10 @@ std::pair<double, double> cos_sin(double angle) {
   return {std::cos(angle), std::sin(angle)};
 }
 
+size_t untiled_pages(const Sheets& s) {
+  return static_cast<size_t>(std::count_if(s.pages.begin(), s.pages.end(), [](const Page& p) { return !p.tiled; }));
+}
+
 }  // namespace
 
 void Layouter::add_piece_to_page(Page& page, const Draft& local, int piece, const Pose& pose) const {
@@ -84,7 +88,9 @@ void Layouter::place_pieces(const std::vector<Draft>& pieces) {
     // packers' 0.1 s. Beyond kNestPagesMax pages (poster sizes) the boxes are kept (at 60, Wuson at 400 mm
     // nested 40 -> 39 pages in 8.6 s against 0.1 s); its search (7 passes) runs up to
     // NestOptions::search_pages pages.
-    if (packing == Packing::Nest && best->sheets.pages.size() > kNestPagesMax) continue;
+    // Tiled pages do not count: they are not nested, and a long thin piece the boxes tile may fit a page
+    // along its diagonal (NestShape turns).
+    if (packing == Packing::Nest && untiled_pages(best->sheets) > kNestPagesMax) continue;
     sheets_ = before;
     page_tile_ = tiles_before;
     // Over the caller's page budget the nesting stops early and the boxes stay.

@@ -142,6 +142,27 @@ TEST_CASE("nesting turns a stick that only fits diagonally, and reports what fit
   CHECK(r.placements[1].bin == -1);
 }
 
+TEST_CASE("nesting turns sticks that fit in no eighth or sixteenth turn along the diagonal, several to a page") {
+  // 318 × 6-11 mm sticks on a 190 × 277 mm page (its diagonal 336 mm): only turns near 56° fit, which none of
+  // k · 22.5° is; without the fitting turn each would be reported as fitting no page (and tiled over two).
+  std::vector<NestShape> sticks(6);
+  for (size_t i = 0; i < sticks.size(); ++i) sticks[i].parts = {rect(0, 0, 318, 6), rect(100, 6, 120, 6.0 + i)};
+  const Rect first{10, 10, 200, 287}, other{10, 10, 200, 287};
+  NestOptions opt{3, 0.5, 8};
+  opt.search = true;
+  const NestResult r = nest_shapes(sticks, first, other, opt);
+  check_nesting(sticks, r, first, other, opt.gap);
+  CHECK(r.bins < static_cast<int>(sticks.size()));  // parallel sticks share pages
+  const NestResult again = nest_shapes(sticks, first, other, opt);
+  for (size_t i = 0; i < sticks.size(); ++i) {
+    CHECK(again.placements[i].bin == r.placements[i].bin);
+    CHECK(again.placements[i].offset == r.placements[i].offset);
+  }
+  NestShape longer;
+  longer.parts = {rect(0, 0, 340, 6)};  // longer than the diagonal: fits no page in any turn
+  CHECK(nest_shapes({longer}, first, other, opt).placements[0].bin == -1);
+}
+
 TEST_CASE("nesting fills pages: triangles of a strip pair up, page area used well beyond their boxes") {
   // 60 right triangles 40 × 40 mm: their boxes cover 1 600 mm² each, the triangles half that; pairs turned
   // against each other fill a box each. A 190 × 270 page holds 4 × 6 = 24 boxes, so boxes need 3 pages.
