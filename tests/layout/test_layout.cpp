@@ -527,3 +527,40 @@ TEST_CASE("packing by outlines in the layout: split parts with tabs and ids nest
   CHECK(pages[Packing::Nest] <= std::max(pages[Packing::Skyline], pages[Packing::Shelf]));
   CHECK(pages[Packing::Fewest] == std::min({pages[Packing::Skyline], pages[Packing::Shelf], pages[Packing::Nest]}));
 }
+
+TEST_CASE("packing: pieces that fit a page only along its diagonal are nested whole, not tiled, on fewer pages") {
+  // A prism 300 mm long on an 8 mm triangle, one piece per face: its six side triangles (300 × 8 mm) fit A4's
+  // printable 190 × 277 mm only turned near 56°, which the box packers never do (they tile each over two
+  // pages); the nesting turns them to a turn that fits.
+  Mesh m;
+  const double xy[3][2] = {{0, 0}, {8, 0}, {4, 7}};
+  for (const double z : {0.0, 300.0})
+    for (const auto& p : xy) m.positions.push_back(Vec3(p[0], p[1], z));
+  m.add_face(0, 2, 1);
+  m.add_face(3, 4, 5);
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    m.add_face(i, j, 3 + j);
+    m.add_face(i, 3 + j, 3 + i);
+  }
+  const Net net = face_pieces_net(m);
+  LayoutOptions o;
+  o.size_mode = SizeMode::Scale;
+  o.size = 1;
+  o.tabs = TabMode::None;
+  o.oversize = Oversize::Tile;
+  o.packing = Packing::Skyline;
+  const Sheets boxes = layout_sheets(m, net, o);
+  CHECK(std::count_if(boxes.pages.begin(), boxes.pages.end(), [](const Page& p) { return p.tiled; }) >= 12);
+  for (const Packing packing : {Packing::Nest, Packing::Fewest}) {
+    o.packing = packing;
+    const Sheets s = layout_sheets(m, net, o);
+    CAPTURE(static_cast<int>(packing));
+    check_sheets_valid(s);  // no tiles, ink inside the margins, no overlaps
+    std::vector<int> seen(m.num_faces(), 0);
+    for (const Page& page : s.pages)
+      for (int f : page.face_mesh) ++seen[f];
+    for (int f = 0; f < m.num_faces(); ++f) CHECK(seen[f] == 1);
+    CHECK(s.pages.size() < boxes.pages.size());
+  }
+}
