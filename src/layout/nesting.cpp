@@ -154,6 +154,20 @@ Raster rasterise(const NestShape& shape, double angle, double cell, double gap, 
   return r;
 }
 
+/// The cells a shape's box covers turned by `angle`, as rasterise counts them (without drawing it).
+std::pair<int, int> box_cells(const NestShape& shape, double angle, double cell) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (const auto& part : shape.parts)
+    for (const Vec2& p : part) {
+      const Vec2 t = turned(p, c, s);
+      lo = lo.cwiseMin(t), hi = hi.cwiseMax(t);
+    }
+  if (!(lo.x() <= hi.x())) return {0, 0};
+  return {static_cast<int>(std::floor((hi.x() - lo.x()) / cell)) + 1,
+          static_cast<int>(std::floor((hi.y() - lo.y()) / cell)) + 1};
+}
+
 /// A turn in which the shape's ink fits a `w` × `h` area when none of the nesting's turns does (a long thin
 /// piece along the page's diagonal, which would otherwise be tiled over pages it leaves mostly empty): the
 /// turn of the most slack, searched in steps of a quarter degree over half a turn; nullopt when none fits.
@@ -278,6 +292,7 @@ std::optional<NestResult> nest_in_order(const std::vector<std::vector<Raster>>& 
       out = {0, 0, Vec2(first.x0, first.y0)};
       continue;
     }
+    if (std::none_of(turns.begin(), turns.end(), fits_empty)) continue;  // fits no page: the caller tiles it
     int narrowest = INT32_MAX, smallest_square = INT32_MAX;
     for (size_t k = 0; k < turns.size(); k += step)
       narrowest = std::min(narrowest, turns[k].widest_span), smallest_square = std::min(smallest_square, turns[k].solid_square);
@@ -357,16 +372,23 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, 
   const int step = opt.search ? 2 : 1;
   const Bin empty_first(first, opt.cell), empty_other(other, opt.cell);
   std::vector<std::vector<Raster>> rasters(shapes.size());
-  auto fits_empty = [&](const Raster& r) { return r.w <= empty_other.W && r.h <= empty_other.H; };
   for (size_t i = 0; i < shapes.size(); ++i) {
+    auto fits_empty_turned = [&](double angle) {
+      const auto [w, h] = box_cells(shapes[i], angle, opt.cell);
+      return w <= empty_other.W && h <= empty_other.H;
+    };
+    std::optional<double> start = 0;
+    bool fits = false;
+    for (int k = 0; k < turns * step && !fits; ++k) fits = fits_empty_turned(2 * kPi * k / (turns * step));
+    // Else the same turns, started from one that fits (two cells short of the page: the raster rounds up).
+    if (!fits) start = fitting_turn(shapes[i], (empty_other.W - 2) * opt.cell, (empty_other.H - 2) * opt.cell);
+    if (!start) {  // it fits no page: turn 0 alone, whose cells order the shapes (a large piece's 16 turns took
+                   // most of a layout's time where many were tiled)
+      rasters[i].push_back(rasterise(shapes[i], 0, opt.cell, opt.gap, g));
+      continue;
+    }
     for (int k = 0; k < turns * step; ++k)
-      rasters[i].push_back(rasterise(shapes[i], 2 * kPi * k / (turns * step), opt.cell, opt.gap, g));
-    if (std::any_of(rasters[i].begin(), rasters[i].end(), fits_empty)) continue;
-    // The same turns, started from one that fits (two cells short of the page: the raster rounds up).
-    const auto start = fitting_turn(shapes[i], (empty_other.W - 2) * opt.cell, (empty_other.H - 2) * opt.cell);
-    if (!start) continue;
-    for (int k = 0; k < turns * step; ++k)
-      rasters[i][k] = rasterise(shapes[i], *start + 2 * kPi * k / (turns * step), opt.cell, opt.gap, g);
+      rasters[i].push_back(rasterise(shapes[i], *start + 2 * kPi * k / (turns * step), opt.cell, opt.gap, g));
   }
   auto sorted_by = [&](auto key) {
     std::vector<int> order(shapes.size());
