@@ -2,7 +2,7 @@
 """Pages and paper use of flowfold's packers against Blender's Export Paper Model, same faces, same size.
 
     python3 bench/packing_vs_blender.py BUILD_DIR MODELS_DIR [OUT_DIR] [--no-blender] [--set second]
-        [--base BASE_BENCH_PACKING]
+        [--base BASE_BENCH_PACKING] [--tabu SECONDS]
 
 For each model (decimated as listed, the file written by bench_packing so both tools get the very same
 faces), bench_packing lays out one net at 100, 200 and 400 mm with every packer; Blender (if installed)
@@ -16,7 +16,9 @@ together (the cutter's path per size: lower is more compact).
 `--set second` lays out the second workload (other real models and decimations: the spider undecimated,
 WusonOBJ, 3DSMaxExport, the openscad tardis, the Stanford dragon res4). `--base BIN` also runs another
 bench_packing binary (a baseline built from main) on each model right after this one, and prints its default
-layout as a "base" column, so that before and after come from the same run.
+layout as a "base" column, so that before and after come from the same run. `--tabu S` gives bench_packing's
+unfolding S seconds (default 10): a Tabu run cut off by its budget depends on the load, so two binaries compared
+need a budget both finish in to lay out the same net (the outline column tells).
 """
 import os
 import re
@@ -36,6 +38,7 @@ def option(name):
 
 workload = option("--set") or "first"
 base_bench = option("--base")
+tabu_seconds = option("--tabu")
 args = [a for a in sys.argv[1:] if a != "--no-blender"]
 use_blender = "--no-blender" not in sys.argv and shutil.which("blender")
 build, models = args[0], args[1]
@@ -71,6 +74,8 @@ def layout_rows(binary, path, obj, faces):
     cmd = [binary, path, "--decimated", obj, "--runs", "3", "--heights", ",".join(map(str, HEIGHTS))]
     if faces:
         cmd += ["--faces", str(faces)]
+    if tabu_seconds:
+        cmd += ["--tabu", tabu_seconds]
     text = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     return [l for l in text.splitlines() if "height" in l]
 
