@@ -172,13 +172,14 @@ std::string enlarged_text(double enlarged) {
   return buf;
 }
 
-// The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
-// they were made, the worst distance, time, the files written.
+// The model's bounding-box extent (model units), what a size option measures.
 Vec3 extent(const Mesh& mesh) {
   const BoundingBox bb = bounding_box(mesh.positions);
   return bb.empty() ? Vec3(0, 0, 0) : Vec3(bb.max - bb.min);
 }
 
+// The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
+// they were made, the worst distance, time, the files written.
 void print_summary(const std::string& path, const Mesh& mesh, const UnfoldOutcome& r, const FaceBudgetReport& budget,
                    const std::string& flattened, double min_edge, double enlarged, const SheetsWritten& sheets,
                    const std::string& written, const LayoutOptions& layout) {

@@ -25,6 +25,12 @@ namespace {
 constexpr double kFitCoverage = 0.30;
 // Decimation aims this much past --min-edge, so the median reached is at least --min-edge.
 constexpr double kAim = 1.08;
+// The face count at which `faces` faces whose median edge prints at `printed` mm reach a little past `min_edge`
+// (kAim): edges grow as one over the square root of the face count. At least 4, a tetrahedron.
+int faces_for_min_edge(int faces, double printed, double min_edge) {
+  return std::max(4, static_cast<int>(faces * std::pow(printed / (kAim * min_edge), 2)));
+}
+
 // No collapse may leave a sliver longer than this × its height (unless it improves one): a sliver carries no
 // tab and no id. Measured with bench/buildable_defaults.py over ten real models (docs/benchmarks.md): at 5 the
 // decimater stops short, at 25 slivers come back (Wuson's tabs 90 % -> 56 %); 10 and 15 are best, 15 keeps
@@ -142,17 +148,28 @@ Mesh small_parts_thinned(const Mesh& mesh, double scale, double min_edge, double
   std::vector<int> component;
   const int count = face_components(topo, component);
   std::vector<std::vector<int>> parts(count);
-  for (int f = 0; f < mesh.num_faces(); ++f) parts[component[f]].push_back(f);
+  std::vector<std::vector<double>> edges(count);  // each part's edge lengths, each once per face using it
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    parts[component[f]].push_back(f);
+    for (int k = 0; k < 3; ++k) edges[component[f]].push_back((mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k)).norm());
+  }
+  // A part's printed median edge, or 0 when it is left as it is.
+  std::vector<double> printed(count, 0.0);
+  bool any = false;
+  for (int c = 0; c < count; ++c) {
+    const double e = middle_value(edges[c]) * scale;
+    if (static_cast<int>(parts[c].size()) > kSmallPartFaces && e > 0 && e < kSmallPartEdge * min_edge)
+      printed[c] = e, any = true;
+  }
+  if (!any) return mesh;
   Mesh out;
   out.source_path = mesh.source_path;
   out.materials = mesh.materials;
   bool thinned = false;
-  for (const std::vector<int>& faces : parts) {
-    SubMesh part = extract_faces(mesh, faces);
-    const double printed = median_edge_length(part.mesh) * scale;
-    const int n = part.mesh.num_faces();
-    if (n > kSmallPartFaces && printed > 0 && printed < kSmallPartEdge * min_edge) {
-      const int target = std::max(4, static_cast<int>(n * std::pow(printed / (kAim * min_edge), 2)));
+  for (int c = 0; c < count; ++c) {
+    SubMesh part = extract_faces(mesh, parts[c]);
+    if (printed[c] > 0) {
+      const int n = part.mesh.num_faces(), target = faces_for_min_edge(n, printed[c], min_edge);
       double part_angle = angle;
       Mesh fewer = decimated(part.mesh, target, part_angle);
       if (fewer.num_faces() > 2 * target) fewer = decimated_shape_only(part.mesh, target);
@@ -317,7 +334,7 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
     if (!(printed > 0) || printed >= o.min_edge) return mesh;
     // Edges grow as one over the square root of the face count: aim a little past --min-edge (collapses
     // leave the edges uneven), then correct once from what came out.
-    target = std::max(4, static_cast<int>(mesh.num_faces() * std::pow(printed / (kAim * o.min_edge), 2)));
+    target = faces_for_min_edge(mesh.num_faces(), printed, o.min_edge);
   }
   if (target >= mesh.num_faces()) return mesh;
   const Mesh& source = prepared_source(mesh, o, target, shared);
@@ -330,7 +347,7 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   for (int round = 0; o.faces == "auto" && exact_target <= 0 && round < 3; ++round) {
     const double reached = median_edge_length(out) * scale;
     if (!(reached > 0) || reached >= o.min_edge || out.num_faces() > 1.05 * target || target <= 4) break;
-    target = std::max(4, static_cast<int>(target * std::pow(reached / (kAim * o.min_edge), 2)));
+    target = faces_for_min_edge(target, reached, o.min_edge);
     report.cleanup.tunnels_cut = 0;  // the tunnels of the decimation kept, not of every try
     out = decimated_for_paper(source, target, angle, o.faces == "auto" && request.thin_knots, report.cleanup);
   }

@@ -241,13 +241,6 @@ class ModShortEdgeT : public OpenMesh::Decimater::ModBaseT<MeshT> {
   double max_length_squared_ = 0, max_aspect_ = 0;
 };
 
-// The middle value (the upper one of an even count) of `values`, reordered; 0 when empty.
-double middle_value(std::vector<double>& values) {
-  if (values.empty()) return 0.0;
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
-
 double median_edge_length(const OMesh& om) {
   std::vector<double> lengths;
   for (auto e : om.edges()) lengths.push_back(om.calc_edge_length(e));
@@ -333,6 +326,12 @@ Mesh decimate_mesh(const Mesh& mesh, const DecimateOptions& options) {
     throw UsageError("cannot decimate " + mesh.source_path + " to " + std::to_string(options.target_faces) +
                      " faces while keeping its topology (stopped at " + std::to_string(out.num_faces()) + ")");
   return out;
+}
+
+double middle_value(std::vector<double>& values) {
+  if (values.empty()) return 0.0;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
 }
 
 double median_edge_length(const Mesh& mesh) {

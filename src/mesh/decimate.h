@@ -2,6 +2,8 @@
 // Lower resolutions of a mesh with OpenMesh's decimater: quadric error collapses that keep the surface
 // manifold and its genus. For the evaluation (paper §5: each model at 100 ... 2000 faces) and for the main
 // job, which decimates a dense model to a face count a person can cut (`--faces auto`, docs/cli.md).
+#include <vector>
+
 #include "mesh/mesh.h"
 
 namespace flowfold {
@@ -38,6 +40,9 @@ struct DecimateOptions {
 /// \throw UsageError when target_faces < 4 or (unless best_effort) the target cannot be met within the
 ///        tolerance while keeping the topology.
 Mesh decimate_mesh(const Mesh& mesh, const DecimateOptions& options);
+
+/// The middle value (the upper one of an even count) of `values`, reordered; 0 when empty.
+double middle_value(std::vector<double>& values);
 
 /// Median 3D edge length over the faces' edges (each edge once per face using it); 0 without faces.
 double median_edge_length(const Mesh& mesh);
