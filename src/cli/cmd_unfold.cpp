@@ -269,6 +269,10 @@ struct Run {
   Sheets sheets;
   double enlarged = 0;  ///< > 0: laid out at this many times the page-fitting scale to reach --min-edge
   std::vector<std::string> job_notes;  ///< Job::notes, first on the title block
+  /// What the job did to the net beyond the layout (the approximation stopped by its clock, slits cut open):
+  /// warned on every layout of the run.
+  std::vector<std::string> warnings;
+  bool trial = false;                  ///< `sheets` packed by boxes only, to be compared (Layout::Trial)
 };
 
 // The title block's notes for `run`: what was done to the model, what decimation and enlarging did. The
@@ -301,10 +305,20 @@ RoundNotes round_notes(const Run& run, const LayoutOptions& layout, double min_e
   return notes;
 }
 
-void lay_out(Run& run, const SheetPlan& plan, const LayoutCliOptions& layout, double min_edge = 0) {
+// Rounds fitted to the page are compared by their scale, printed edges and tabs, which the packer does not
+// change (fitted, no piece is split by page counts): each is packed by its pieces' boxes (a Trial), and the one
+// the job writes laid out again as asked (nested by outlines by default). The 2CylinderEngine's rounds nested
+// its 75 pieces each.
+enum class Layout { Trial, Final };
+
+void lay_out(Run& run, const SheetPlan& plan, const LayoutCliOptions& layout, double min_edge, Layout kind) {
   const RoundNotes notes = round_notes(run, plan.layout, min_edge);
-  run.sheets = lay_out_sheets(run.mesh, run.result.net, plan, layout, notes.fixed,
+  SheetPlan packed = plan;
+  run.trial = kind == Layout::Trial && plan.layout.packing == Packing::Fewest;
+  if (run.trial) packed.layout.packing = Packing::Skyline;
+  run.sheets = lay_out_sheets(run.mesh, run.result.net, packed, layout, notes.fixed,
                               approximation_deviation(run.mesh, run.result), notes.at_scale);
+  run.sheets.warnings.insert(run.sheets.warnings.end(), run.warnings.begin(), run.warnings.end());
 }
 
 // Glued edges with a tab that a sheet should reach (issue 18: 95 %): rounds below it are not taken for their
@@ -353,14 +367,20 @@ void part_slits(Run& run, SheetPlan& plan, const LayoutCliOptions& layout, doubl
     fixed.layout.size_mode = SizeMode::Scale;
     fixed.layout.size = run.sheets.scale;
   }
+  // Pages are compared as written: a layout split to fit its pages (Oversize::Split) splits by page counts.
+  if (run.trial) lay_out(run, plan, layout, min_edge, Layout::Final);
   const Net taped_net = run.result.net;
   const Sheets taped = run.sheets;
+  auto keep_taped = [&] {
+    run.result.net = taped_net;
+    run.sheets = taped;
+  };
   const int allowed = static_cast<int>(std::floor((1 - kCoverageWanted) * taped.cut_pairs));
   const size_t enough = static_cast<size_t>(std::max(1, taped.tabs_dropped - allowed));
   auto cut_open = [&](size_t count) {
     run.result.net = taped_net;
     const int added = split_at_slits(run.result.net, run.mesh, longest_slits(run.mesh, taped.slits, count));
-    if (added > 0) lay_out(run, fixed, layout, min_edge);
+    if (added > 0) lay_out(run, fixed, layout, min_edge, Layout::Final);
     return added;
   };
   int added = cut_open(enough);
@@ -368,14 +388,12 @@ void part_slits(Run& run, SheetPlan& plan, const LayoutCliOptions& layout, doubl
     added = cut_open(taped.slits.size());
   // A part may land where it crowds another's tabs; more pieces may take another page (shrunk to one page, the
   // icosphere at 400 mm went from 2 sheets to 3).
-  if (added == 0 || run.sheets.tabs_dropped >= taped.tabs_dropped || run.sheets.pages.size() > taped.pages.size()) {
-    run.result.net = taped_net;
-    run.sheets = taped;
-    return;
-  }
+  if (added == 0 || run.sheets.tabs_dropped >= taped.tabs_dropped || run.sheets.pages.size() > taped.pages.size())
+    return keep_taped();
   plan = fixed;
-  run.sheets.warnings.push_back("cut " + std::to_string(added) + " slit(s) open into " + std::to_string(added) +
-                                " more piece(s), so that both sides get a tab (--slits tape keeps them whole)");
+  run.warnings.push_back("cut " + std::to_string(added) + " slit(s) open into " + std::to_string(added) +
+                         " more piece(s), so that both sides get a tab (--slits tape keeps them whole)");
+  run.sheets.warnings.push_back(run.warnings.back());
 }
 
 Run run_once(const Job& job, DecimationSource& shared, const RoundRequest& request,
@@ -388,7 +406,6 @@ Run run_once(const Job& job, DecimationSource& shared, const RoundRequest& reque
   if (worth_unfolding && !worth_unfolding(run.mesh)) return run;  // no net: not taken
   const Topology topo = build_topology(run.mesh.num_vertices(), run.mesh.faces);
   run.result = unfold_mesh(run.mesh, topo, job.options);
-  std::string clock_warning;
   if (job.args.unfold.simplify_to_unfold) {
     // Its budgets are iterations (reproducible); --approx-time-limit is only its wall-clock safety net.
     SimplifyForUnfoldingOptions simplify;
@@ -396,11 +413,14 @@ Run run_once(const Job& job, DecimationSource& shared, const RoundRequest& reque
     simplify.time_limit = job.args.unfold.approx_time_limit;
     simplify.round_max_iterations = job.args.unfold.step_max_iterations;
     simplify.progress = job.options.progress;
-    clock_warning = simplify_split_outcome(run.mesh, run.result, simplify).clock_warning;
+    const std::string clock_warning = simplify_split_outcome(run.mesh, run.result, simplify).clock_warning;
+    if (!clock_warning.empty()) run.warnings.push_back(clock_warning + " (a larger --approx-time-limit avoids it)");
   }
   if (job.args.out.empty() || run.result.net.parent.empty()) return run;
-  lay_out(run, job.plan, job.args.layout);
-  if (!clock_warning.empty()) run.sheets.warnings.push_back(clock_warning + " (a larger --approx-time-limit avoids it)");
+  // Fitted to the page, the job compares rounds; at a given size, pieces are split to fit by page counts,
+  // which the packer changes, and the first round is the one written but for a better one (better_round).
+  lay_out(run, job.plan, job.args.layout, 0,
+          job.plan.layout.size_mode == SizeMode::Fit ? Layout::Trial : Layout::Final);
   return run;
 }
 
@@ -519,7 +539,7 @@ SheetPlan enlarge_to_min_edge(Run& run, const SheetPlan& plan, const LayoutCliOp
   run.enlarged = std::min(kMaxEnlarge, min_edge / printed);
   larger.layout.size_mode = SizeMode::Scale;
   larger.layout.size = run.sheets.scale * run.enlarged;
-  lay_out(run, larger, layout, min_edge);
+  lay_out(run, larger, layout, min_edge, Layout::Final);
   return larger;
 }
 
@@ -621,7 +641,10 @@ std::function<int()> setup_unfold(CLI::App& app, const GlobalOptions& global) {
     SheetPlan used = plan;
     if (budget_applies && args->faces.faces == "auto" && plan.layout.size_mode == SizeMode::Fit)
       used = enlarge_to_min_edge(run, plan, args->layout, args->faces.min_edge);
-    if (!args->out.empty() && !run.result.net.parent.empty()) part_slits(run, used, args->layout, args->faces.min_edge);
+    if (!args->out.empty() && !run.result.net.parent.empty()) {
+      part_slits(run, used, args->layout, args->faces.min_edge);
+      if (run.trial) lay_out(run, used, args->layout, args->faces.min_edge, Layout::Final);
+    }
     progress.clear();
     const Mesh& mesh = run.mesh;
     const UnfoldOutcome& result = run.result;
