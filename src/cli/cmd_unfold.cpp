@@ -173,10 +173,7 @@ std::string enlarged_text(double enlarged) {
 }
 
 // The model's bounding-box extent (model units), what a size option measures.
-Vec3 extent(const Mesh& mesh) {
-  const BoundingBox bb = bounding_box(mesh.positions);
-  return bb.empty() ? Vec3(0, 0, 0) : Vec3(bb.max - bb.min);
-}
+Vec3 extent(const Mesh& mesh) { return bounding_box(mesh.positions).extent(); }
 
 // The one line at the end of a run, built as "; "-separated parts so a figure is one more part: pieces, how
 // they were made, the worst distance, time, the files written.

@@ -295,7 +295,7 @@ int interpolated_face_count(int faces_short, double edge_short, int faces_long, 
 
 double expected_scale(const Mesh& mesh, const LayoutOptions& layout) {
   const BoundingBox bb = bounding_box(mesh.positions);
-  const Vec3 ext = bb.empty() ? Vec3(0, 0, 0) : Vec3(bb.max - bb.min);
+  const Vec3 ext = bb.extent();
   auto per = [&](double e) { return e > 0 ? layout.size / e : 0.0; };
   switch (layout.size_mode) {
     case SizeMode::Height: return per(ext.y());

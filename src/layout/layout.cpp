@@ -166,7 +166,7 @@ void Layouter::title_block(Page& page, double scale_mm, int num_pieces, double t
   const std::string title = opt_.title.empty() ? "flowfold" : opt_.title;
   left_label(title, x0 + 2, y0 + 6, 4, LabelKind::Title, r.width() - 4);
   BoundingBox bb = bounding_box(positions_);
-  const Vec3 ext = bb.empty() ? Vec3(0, 0, 0) : Vec3(bb.max - bb.min);
+  const Vec3 ext = bb.extent();
   const std::string info = "scale " + format_size(scale_mm) + " mm per model unit, model " +
                            format_size(ext.x() * scale_mm) + " \u00d7 " + format_size(ext.y() * scale_mm) + " \u00d7 " +
                            format_size(ext.z() * scale_mm) + " mm, " + std::to_string(num_pieces) +
@@ -248,7 +248,7 @@ void Layouter::prepare_net() {
 double Layouter::requested_scale() const {
   // Model units → mm.
   const BoundingBox bb = bounding_box(positions_);
-  const Vec3 ext = bb.empty() ? Vec3(0, 0, 0) : Vec3(bb.max - bb.min);
+  const Vec3 ext = bb.extent();
   auto per_extent = [&](double e, const char* what) {
     if (!(e > 0)) throw UsageError(std::string("the model has no ") + what + " to scale to");
     return opt_.size / e;

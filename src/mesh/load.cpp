@@ -181,7 +181,7 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options, LoadInfo& in
   // Far outside the sizes flowfold computes with (validate.h), a relative tolerance's squared distances
   // overflow or underflow: weld exact matches only and let validation refuse the model by its size.
   const BoundingBox box = bounding_box(mesh.positions);
-  const double extent = box.empty() ? 0.0 : (box.max - box.min).maxCoeff();
+  const double extent = box.extent().maxCoeff();
   const bool sane = !(extent > kMaxModelExtent || (extent > 0 && extent < kMinModelExtent));
   info.weld = weld_vertices(mesh, sane ? options.weld_tolerance : 0.0);
   return mesh;

@@ -63,6 +63,8 @@ struct BoundingBox {
   Vec3 max{Vec3::Constant(-1e300)};
   bool empty() const { return min.x() > max.x(); }
   double diagonal() const { return empty() ? 0.0 : (max - min).norm(); }
+  /// Size along each axis; zero when empty.
+  Vec3 extent() const { return empty() ? Vec3(0, 0, 0) : Vec3(max - min); }
   Vec3 center() const { return 0.5 * (min + max); }
 };
 BoundingBox bounding_box(const std::vector<Vec3>& positions);

@@ -395,7 +395,7 @@ MeshReport validate_mesh(Mesh& mesh, const ValidateOptions& options) {
     r.bbox.min = r.bbox.min.cwiseMin(p);
     r.bbox.max = r.bbox.max.cwiseMax(p);
   }
-  if (!mesh.positions.empty() && r.bbox.min.x() <= r.bbox.max.x()) r.input_extent = (r.bbox.max - r.bbox.min).maxCoeff();
+  r.input_extent = r.bbox.extent().maxCoeff();
   // Work on a copy when only reporting, so the analysis below sees the repaired faces either way.
   Mesh scratch;
   Mesh& m = options.repair ? mesh : (scratch = mesh);
