@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "layout/geometry2d.h"
 #include "layout/labels.h"
@@ -90,232 +91,336 @@ struct IdSlot {
   int glued, side;
 };
 
-}  // namespace
+/// A glued edge's side as drawn (mm): from `a` to `b` along `u`, the piece on its left.
+struct SideLine {
+  Vec2 a, b, u;
+  double len;
+  Vec2 inward() const { return {-u.y(), u.x()}; }
+  Vec2 outward() const { return {u.y(), -u.x()}; }
+  Vec2 at(double t) const { return a + (b - a) * t; }
+};
 
-void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vector<PolygonGrid>& grids,
-                                 std::vector<PolygonGrid>& tab_grids, std::vector<Draft>& drafts) {
-  auto C = [&](int f, int k) -> Vec2 { return net_->corners[f][k % 3] * s; };
-  const double floor_h = cap_height_mm(opt_.min_font);
-  const int np = static_cast<int>(net_->pieces.size());
-  sheets_.ids_on_tabs = sheets_.ids_in_faces = sheets_.ids_outside = sheets_.ids_crowded = 0;
-  std::vector<int> crowded(np, 0);
+/// Where along an edge (its fraction) an id is tried: the middle first, then out to either side.
+constexpr double kAlong[] = {0.5, 0.35, 0.65, 0.2, 0.8, 0.05, 0.95};
+constexpr int kAlongOutside = 5;  // outside the cut, not the outermost two (the neighbours' ids go there)
 
-  for (int p = 0; p < np; ++p) {
-    const NetPiece& piece = net_->pieces[p];
-    Draft& d = drafts[p];
-    // Ids inside the piece keep clear of its drawn lines (cuts, tab outlines, folds: not the flat hinges, so
-    // an id may span the faces of a flat region) and of the labels placed before them.
+/// How far inside the piece (mm off the edge) an id is tried: clear of lines, then (crowded) over them.
+constexpr double kInsideGaps[] = {0.25, 0.6, 1.2, 2.0, 3.0};
+constexpr double kCrowdedGaps[] = {0.25, 0.6, 1.2, 2.0, 3.0, 4.5};
+
+/// A spot just outside the cut: `gap` mm off it (from the tab's height when there is a tab), turned by
+/// `turn` radians from straight out, `t` along the edge, the id along the edge or across it.
+struct OutsideSpot {
+  bool across;
+  double gap, turn, t;
+};
+
+/// Every spot outside the cut in the order tried: along the edge before across, near before far; turned
+/// (40° to either side) only from 1 mm out, where a leader shows which edge the id belongs to.
+const std::vector<OutsideSpot>& outside_spots() {
+  static const std::vector<OutsideSpot> spots = [] {
+    std::vector<OutsideSpot> v;
+    for (bool across : {false, true})
+      for (double gap : {0.3, 0.9, 1.8, 3.0, 4.5})
+        for (double turn : {0.0, 0.7, -0.7})
+          for (int i = 0; i < kAlongOutside; ++i)
+            if (turn == 0 || gap >= 1) v.push_back({across, gap, turn, kAlong[i]});
+    return v;
+  }();
+  return spots;
+}
+
+/// What an id inside the piece keeps clear of, besides the other ids.
+enum class Clearance {
+  Lines,  ///< every drawn line (cuts, tab outlines, folds)
+  Cuts,   ///< cut lines only: a fold's thin dashes through a number leave it readable
+  None,   ///< no line: a number across a fold still reads, two numbers on each other not
+};
+
+/// What every piece's ids are placed with.
+struct IdContext {
+  const Net& net;
+  const GluedEdges& glued;
+  const Topology& topo;
+  const TabPlan& tabs;
+  double s;        // mm per net unit
+  double floor_h;  // the smallest cap height of an id (mm)
+  Sheets& sheets;  // its id counters
+};
+
+/// Places the name and the edge ids of one piece. Ids inside the piece keep clear of its drawn lines (cuts,
+/// tab outlines, folds: not the flat hinges, so an id may span the faces of a flat region) and of the labels
+/// placed before them.
+class PieceIds {
+ public:
+  PieceIds(const IdContext& ctx, int piece, Draft& draft, const PolygonGrid& faces, PolygonGrid& tabs)
+      : ctx_(ctx), index_(piece), piece_(ctx.net.pieces[piece]), draft_(draft), faces_(faces), tabs_(tabs),
+        lines_(grid_for(draft)), cut_lines_(grid_for(draft)), labels_(grid_for(draft)) {
+    for (const Segment& seg : draft.cuts) lines_.add(line_ink(seg, 0.15)), cut_lines_.add(line_ink(seg, 0.15));
+    for (const FoldLine& f : draft.folds) lines_.add(line_ink(f.line, 0.15));
+  }
+
+  /// Places the piece's name and ids; returns how many ids had no room clear of lines at the floor.
+  int place_all() {
+    place_name();
+    std::vector<IdSlot> no_tab, rest, crowded;
+    for (const IdSlot& slot : slots())
+      if (!on_tab(slot)) no_tab.push_back(slot);
+    for (const IdSlot& slot : no_tab)
+      if (!near_edge(slot)) rest.push_back(slot);
+    for (const IdSlot& slot : rest)
+      if (const auto fit = in_piece(slot, Clearance::Lines, kInsideGaps)) place_inside(*fit);
+      else if (!outside(slot)) crowded.push_back(slot);
+    for (const IdSlot& slot : crowded) over_lines(slot);
+    return static_cast<int>(crowded.size());
+  }
+
+ private:
+  /// A grid over the piece's drawing, its cells about an edge long.
+  static PolygonGrid grid_for(const Draft& d) {
     Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
     double edge_sum = 0;
     for (const auto& t : d.faces)
       for (int k = 0; k < 3; ++k) lo = lo.cwiseMin(t[k]), hi = hi.cwiseMax(t[k]), edge_sum += (t[(k + 1) % 3] - t[k]).norm();
     const double cell = std::max(edge_sum / std::max<double>(1, 3.0 * d.faces.size()), 0.5);
-    lo -= Vec2(1, 1), hi += Vec2(1, 1);
-    PolygonGrid lines(lo, hi, cell), cut_lines(lo, hi, cell), labels(lo, hi, cell);
-    for (const Segment& seg : d.cuts) lines.add(line_ink(seg, 0.15)), cut_lines.add(line_ink(seg, 0.15));
-    for (const FoldLine& f : d.folds) lines.add(line_ink(f.line, 0.15));
-    auto centre_on_piece = [&](const Box& box) {
-      const Vec2 c = 0.5 * (box[0] + box[2]);
-      return grids[p].overlaps({c + Vec2(-0.01, -0.01), c + Vec2(0.01, -0.01), c + Vec2(0.01, 0.01), c + Vec2(-0.01, 0.01)});
-    };
-    // Its centre on the piece: with no line crossed, the whole box is.
-    auto clear_inside = [&](const Box& box) {
-      const std::vector<Vec2> b = polygon(box);
-      return !lines.overlaps(b) && !labels.overlaps(b) && centre_on_piece(box);
-    };
-    // Over folds but clear of cuts and ids: a fold's thin dashes through a number leave it readable, and it
-    // stays whole on the piece (a cut through it leaves part of it on the scrap).
-    auto clear_of_cuts = [&](const Box& box) {
-      const std::vector<Vec2> b = polygon(box);
-      return !cut_lines.overlaps(b) && !labels.overlaps(b) && centre_on_piece(box);
-    };
-    // Over lines but clear of every other id: a number across a fold still reads, two numbers on each other not.
-    auto clear_of_labels = [&](const Box& box) { return !labels.overlaps(polygon(box)) && centre_on_piece(box); };
-    // Piece label in the face with the largest incircle.
+    return PolygonGrid(lo - Vec2(1, 1), hi + Vec2(1, 1), cell);
+  }
+
+  Vec2 corner(int f, int k) const { return ctx_.net.corners[f][k % 3] * ctx_.s; }
+
+  SideLine side_line(const IdSlot& slot) const {
+    const GluedEdge& ge = ctx_.glued.glued[slot.glued];
+    const Vec2 a = ge.base[slot.side][0] * ctx_.s, b = ge.base[slot.side][1] * ctx_.s;
+    const double len = (b - a).norm();
+    return {a, b, len > 0 ? Vec2((b - a) / len) : Vec2(0, 0), len};
+  }
+
+  /// The longest mesh edge of the slot's side: the face its id is put in.
+  EdgeSide longest_member(const IdSlot& slot) const {
+    const auto& members = ctx_.glued.glued[slot.glued].sides[slot.side];
+    auto length = [&](const EdgeSide& x) { return (corner(x.face, x.k + 1) - corner(x.face, x.k)).norm(); };
+    EdgeSide m = members.front();
+    for (const EdgeSide& x : members)
+      if (length(x) > length(m)) m = x;
+    return m;
+  }
+
+  /// Each glued side on this piece, in the order its first member is met.
+  std::vector<IdSlot> slots() const {
+    std::vector<IdSlot> waiting;
+    for (int f : piece_.faces)
+      for (int k = 0; k < 3; ++k) {
+        const int gi = ctx_.glued.glued_of[ctx_.topo.face_edge[f][k]];
+        if (gi < 0) continue;
+        for (int side = 0; side < 2; ++side)
+          if (ctx_.glued.glued[gi].sides[side].front() == EdgeSide{f, k}) waiting.push_back({gi, side});
+      }
+    return waiting;
+  }
+
+  bool centre_on_piece(const Box& box) const {
+    const Vec2 c = 0.5 * (box[0] + box[2]);
+    return faces_.overlaps({c + Vec2(-0.01, -0.01), c + Vec2(0.01, -0.01), c + Vec2(0.01, 0.01), c + Vec2(-0.01, 0.01)});
+  }
+
+  /// Its centre on the piece and no line of `clearance` crossed (with none crossed, the whole box is on it).
+  bool clear(const Box& box, Clearance clearance) const {
+    const std::vector<Vec2> b = polygon(box);
+    const PolygonGrid* ink = clearance == Clearance::Lines ? &lines_ : clearance == Clearance::Cuts ? &cut_lines_ : nullptr;
+    return (!ink || !ink->overlaps(b)) && !labels_.overlaps(b) && centre_on_piece(box);
+  }
+
+  void add(const Fitted& fit) {
+    draft_.labels.push_back(fit.label);
+    labels_.add(polygon(fit.box));
+  }
+
+  void place_inside(const Fitted& fit) {
+    add(fit);
+    ++ctx_.sheets.ids_in_faces;
+  }
+
+  /// The piece's name in the face with the largest incircle.
+  void place_name() {
     int best = -1;
     double best_r = 0;
     Vec2 best_c(0, 0);
-    for (int f : piece.faces) {
-      const Vec2 a = C(f, 0), b = C(f, 1), c = C(f, 2);
+    for (int f : piece_.faces) {
+      const Vec2 a = corner(f, 0), b = corner(f, 1), c = corner(f, 2);
       const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm(), per = la + lb + lc;
       if (per <= 0) continue;
       const double r = std::abs(cross2(a, b, c)) / per;
       if (r > best_r) best_r = r, best = f, best_c = (a * la + b * lb + c * lc) / per;
     }
-    if (best >= 0) {
-      const std::string name = piece_name(p);
-      const double k = estimate_text_width(name, 1.0);
-      const double h = std::min(10.0, 0.9 * best_r / std::sqrt(1 + k * k));
-      d.labels.push_back({name, best_c, Vec2(1, 0), h, k * h * 1.05, LabelKind::Piece});
-      labels.add(polygon(text_box(best_c - Vec2(0, h / 2), Vec2(1, 0), Vec2(0, 1), k * h, h)));
-    }
+    if (best < 0) return;
+    const std::string name = piece_name(index_);
+    const double k = estimate_text_width(name, 1.0);
+    const double h = std::min(10.0, 0.9 * best_r / std::sqrt(1 + k * k));
+    draft_.labels.push_back({name, best_c, Vec2(1, 0), h, k * h * 1.05, LabelKind::Piece});
+    labels_.add(polygon(text_box(best_c - Vec2(0, h / 2), Vec2(1, 0), Vec2(0, 1), k * h, h)));
+  }
 
-    // Each glued side on this piece, in the order its first member is met.
-    std::vector<IdSlot> waiting;
-    for (int f : piece.faces)
-      for (int k = 0; k < 3; ++k) {
-        const int gi = glued_.glued_of[topo_.face_edge[f][k]];
-        if (gi < 0) continue;
-        for (int side = 0; side < 2; ++side)
-          if (glued_.glued[gi].sides[side].front() == EdgeSide{f, k}) waiting.push_back({gi, side});
-      }
+  /// On the tab, reading away from the edge: centred a little off the fold first; then low on the tab and
+  /// off its middle (a triangle clipped to a small corner angle has its room to one side).
+  bool on_tab(const IdSlot& slot) {
+    const auto& tab = ctx_.tabs[slot.glued][slot.side];
+    if (!tab) return false;
+    const std::string text = edge_id_text(slot.glued + 1);
+    const Vec2 a = tab->polygon[0], b = tab->polygon[1];
+    const Vec2 u = (b - a).normalized(), n_in(-u.y(), u.x());
+    std::optional<Fitted> fit;
+    for (const auto& [t, lift] : {std::pair{0.5, 0.12 * tab->height}, std::pair{0.5, 0.25}, std::pair{0.4, 0.25},
+                                  std::pair{0.6, 0.25}, std::pair{0.3, 0.25}, std::pair{0.7, 0.25}})
+      if (!fit) fit = fit_label(text, a + (b - a) * t, -u, -n_in, std::min(3.0, 0.5 * tab->height), ctx_.floor_h, 0,
+                                lift, tab->polygon, [](const Box&) { return true; });
+    if (!fit) return false;
+    add(*fit);  // off the piece: only the ids over lines can meet it
+    ++ctx_.sheets.ids_on_tabs;
+    return true;
+  }
 
-    // On the tab, reading away from the edge.
-    std::vector<IdSlot> no_tab;
-    for (const IdSlot& slot : waiting) {
-      const auto& tab = tab_of[slot.glued][slot.side];
-      const std::string text = edge_id_text(slot.glued + 1);
-      if (tab) {
-        const Vec2 a = tab->polygon[0], b = tab->polygon[1];
-        const Vec2 u = (b - a).normalized(), n_in(-u.y(), u.x());
-        // Centred a little off the fold first; then low on the tab and off its middle (a triangle clipped to a
-        // small corner angle has its room to one side).
-        std::optional<Fitted> fit;
-        for (const auto& [t, lift] : {std::pair{0.5, 0.12 * tab->height}, std::pair{0.5, 0.25}, std::pair{0.4, 0.25},
-                                      std::pair{0.6, 0.25}, std::pair{0.3, 0.25}, std::pair{0.7, 0.25}})
-          if (!fit) fit = fit_label(text, a + (b - a) * t, -u, -n_in, std::min(3.0, 0.5 * tab->height), floor_h, 0, lift,
-                                    tab->polygon, [](const Box&) { return true; });
-        if (fit) {
-          d.labels.push_back(fit->label);
-          labels.add(polygon(fit->box));  // off the piece: only the ids over lines below can meet it
-          ++sheets_.ids_on_tabs;
-          continue;
-        }
-      }
-      no_tab.push_back(slot);
-    }
+  /// In the part of a face nearest the edge (edge to incenter), where the ids of one face never meet.
+  bool near_edge(const IdSlot& slot) {
+    const EdgeSide m = longest_member(slot);
+    const Vec2 a = corner(m.face, m.k), b = corner(m.face, m.k + 1), c = corner(m.face, m.k + 2);
+    const double len = (b - a).norm();
+    if (!(len > 0)) return false;
+    const Vec2 u = (b - a) / len, n_in(-u.y(), u.x());
+    const double la = (b - c).norm(), lb = (c - a).norm(), per = la + lb + len;
+    const Vec2 incenter = (a * la + b * lb + c * len) / per;
+    const auto fit = fit_label(edge_id_text(slot.glued + 1), 0.5 * (a + b), u, n_in, std::min(3.0, 0.25 * len),
+                               ctx_.floor_h, 0.1, 0.2, {a, b, incenter},
+                               [&](const Box& box) { return !labels_.overlaps(polygon(box)); });
+    if (!fit) return false;
+    place_inside(*fit);
+    return true;
+  }
 
-    // Inside the piece along the edge:
-    auto longest_member = [&](const IdSlot& slot) {
-      const auto& members = glued_.glued[slot.glued].sides[slot.side];
-      EdgeSide m = members.front();
-      for (const EdgeSide& x : members)
-        if ((C(x.face, x.k + 1) - C(x.face, x.k)).norm() > (C(m.face, m.k + 1) - C(m.face, m.k)).norm()) m = x;
-      return m;
-    };
-    auto place_inside = [&](const Fitted& fit) {
-      drafts[p].labels.push_back(fit.label);
-      labels.add(polygon(fit.box));
-      ++sheets_.ids_in_faces;
-      return true;
-    };
-    // First in the part of a face nearest the edge (edge to incenter), where the ids of one face never meet.
-    auto fit_near_edge = [&](const IdSlot& slot) -> bool {
-      const std::string text = edge_id_text(slot.glued + 1);
-      const EdgeSide m = longest_member(slot);
-      const Vec2 a = C(m.face, m.k), b = C(m.face, m.k + 1), c = C(m.face, m.k + 2);
-      const double len = (b - a).norm();
-      if (!(len > 0)) return false;
-      const Vec2 u = (b - a) / len, n_in(-u.y(), u.x());
-      const double la = (b - c).norm(), lb = (c - a).norm(), per = la + lb + len;
-      const Vec2 incenter = (a * la + b * lb + c * len) / per;
-      const auto fit = fit_label(text, 0.5 * (a + b), u, n_in, std::min(3.0, 0.25 * len), floor_h, 0.1, 0.2,
-                                 {a, b, incenter}, [&](const Box& box) { return !labels.overlaps(polygon(box)); });
-      return fit && place_inside(*fit);
-    };
-    // Then anywhere near the edge on the piece, across flat hinges, where `clear` says.
-    auto fit_in_piece = [&](const IdSlot& slot, const auto& clear,
-                            std::initializer_list<double> gaps) -> std::optional<Fitted> {
-      const std::string text = edge_id_text(slot.glued + 1);
-      const GluedEdge& ge = glued_.glued[slot.glued];
-      const Vec2 A = ge.base[slot.side][0] * s, B = ge.base[slot.side][1] * s;
-      const double len = (B - A).norm();
-      if (!(len > 0)) return std::nullopt;
-      const Vec2 u = (B - A) / len, n_in(-u.y(), u.x());
-      for (double h = std::max(std::min(3.0, 0.25 * len), floor_h);; h = std::max(h * 0.85, floor_h)) {
-        const double w = estimate_text_width(text, h);
-        // Along the edge first; at the floor also across it, for an edge shorter than its id.
-        for (bool across : {false, true}) {
-          if (across && (h > floor_h || len > w)) continue;
-          for (double gap : gaps)
-            for (double t : {0.5, 0.35, 0.65, 0.2, 0.8, 0.05, 0.95}) {
-              const Box box = id_box(A + (B - A) * t, u, n_in, gap, across, w, h);
-              if (clear(box)) return id_fitted(text, box, w, h);
-            }
-        }
-        if (h <= floor_h) return std::nullopt;
+  /// Anywhere near the edge on the piece, across flat hinges, clear of what `clearance` says: along the edge
+  /// from 3 mm high down to the floor, and at the floor also across an edge shorter than its id.
+  std::optional<Fitted> in_piece(const IdSlot& slot, Clearance clearance, std::span<const double> gaps) const {
+    const SideLine e = side_line(slot);
+    if (!(e.len > 0)) return std::nullopt;
+    const std::string text = edge_id_text(slot.glued + 1);
+    for (double h = std::max(std::min(3.0, 0.25 * e.len), ctx_.floor_h);; h = std::max(h * 0.85, ctx_.floor_h)) {
+      const double w = estimate_text_width(text, h);
+      for (bool across : {false, true}) {
+        if (across && (h > ctx_.floor_h || e.len > w)) continue;
+        if (const auto box = first_clear(e, across, w, h, clearance, gaps)) return id_fitted(text, *box, w, h);
       }
-    };
-    // Just outside the cut, clear of the piece, its tabs and the ids already out there, with a leader when
-    // it stands off the cut; along the edge, else across it (reading away from it). A side whose tab is too
-    // small for its id has it beyond the tab, its leader (if any) from the tab's height: the tab points to
-    // it and no line crosses the tab.
-    auto fit_outside = [&](const IdSlot& slot) -> bool {
-      const GluedEdge& ge = glued_.glued[slot.glued];
-      const Vec2 A = ge.base[slot.side][0] * s, B = ge.base[slot.side][1] * s;
-      const double len = (B - A).norm();
-      if (!(len > 0)) return false;
-      const Vec2 u = (B - A) / len, n_out(u.y(), -u.x());
-      const std::string text = edge_id_text(slot.glued + 1);
-      const double w = estimate_text_width(text, floor_h);
-      const auto& tab = tab_of[slot.glued][slot.side];
-      const double start = tab ? tab->height : 0.0;
-      for (bool across : {false, true})
-        for (double gap : {0.3, 0.9, 1.8, 3.0, 4.5})
-          for (double turn : {0.0, 0.7, -0.7})
-          for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) {
-            if (turn != 0 && gap < 1) continue;
-            const Vec2 at = A + (B - A) * t;
-            const Vec2 n_off = n_out * std::cos(turn) + u * std::sin(turn), u_off(-n_off.y(), n_off.x());
-            const Box box = id_box(at + n_out * start, -u_off, n_off, gap, across, w, floor_h);
-            const Box clear = grown(box, 0.25);
-            const std::vector<Vec2> poly(clear.begin(), clear.end());
-            if (grids[p].overlaps(poly) || tab_grids[p].overlaps(poly)) continue;
-            const Vec2 foot = at + n_out * start + n_off * gap;
-            if (gap > 0.5) {
-              const Vec2 from = at + n_out * start + n_off * 0.05, to = foot - n_off * 0.25;
-              const Vec2 side = u_off * 0.1;
-              const std::vector<Vec2> line = {from - side, from + side, to + side, to - side};
-              if (grids[p].overlaps(line) || tab_grids[p].overlaps(line)) continue;
-              drafts[p].leaders.push_back({at + n_out * start, foot});
-            }
-            tab_grids[p].add(poly);
-            labels.add(polygon(box));  // off the piece, as the tabs' ids
-            drafts[p].labels.push_back(id_fitted(text, box, w, floor_h).label);
-            drafts[p].extra_ink.insert(drafts[p].extra_ink.end(), box.begin(), box.end());
-            ++sheets_.ids_outside;
-            return true;
-          }
-      return false;
-    };
-    std::vector<IdSlot> rest, last;
-    for (const IdSlot& slot : no_tab)
-      if (!fit_near_edge(slot)) rest.push_back(slot);
-    for (const IdSlot& slot : rest)
-      if (const auto fit = fit_in_piece(slot, clear_inside, {0.25, 0.6, 1.2, 2.0, 3.0})) place_inside(*fit);
-      else if (!fit_outside(slot)) last.push_back(slot);
-    // No room at the floor clear of lines: at the floor over them (a number over a line still reads; a smaller
-    // one does not), clear of the other ids where it can be, and reported.
-    for (const IdSlot& slot : last) {
-      ++crowded[p];
-      ++sheets_.ids_crowded;
-      auto fit = fit_in_piece(slot, clear_of_cuts, {0.25, 0.6, 1.2, 2.0, 3.0, 4.5});
-      if (!fit) fit = fit_in_piece(slot, clear_of_labels, {0.25, 0.6, 1.2, 2.0, 3.0, 4.5});
-      if (fit) {
-        drafts[p].labels.push_back(fit->label);
-        labels.add(polygon(fit->box));
-        continue;
-      }
-      const EdgeSide m = longest_member(slot);
-      const Vec2 a = C(m.face, m.k), b = C(m.face, m.k + 1);
-      const Vec2 u = (b - a).normalized(), n_in(-u.y(), u.x());
-      const std::string text = edge_id_text(slot.glued + 1);
-      const double w = estimate_text_width(text, floor_h);
-      const Vec2 bottom = 0.5 * (a + b) + n_in * (0.25 * floor_h + 0.15);
-      drafts[p].labels.push_back({text, bottom + n_in * (floor_h / 2), u, floor_h, w * 1.05, LabelKind::EdgeId});
-      labels.add(polygon(text_box(bottom, u, n_in, w, floor_h)));
+      if (h <= ctx_.floor_h) return std::nullopt;
     }
   }
-  if (sheets_.ids_crowded > 0) {
-    std::string names;
-    int listed = 0;
-    for (int p = 0; p < np; ++p)
-      if (crowded[p] > 0 && listed++ < 12) names += (names.empty() ? "" : ", ") + piece_name(p) + " (" + std::to_string(crowded[p]) + ")";
-    if (listed > 12) names += ", ...";
-    sheets_.warnings.push_back(std::to_string(sheets_.ids_crowded) + " edge id(s) have no room at " +
-                               format_number(opt_.min_font, opt_.min_font == std::floor(opt_.min_font) ? 0 : 1) + " pt and are printed over other lines, on piece(s) " + names +
-                               "; a larger size gives them room");
+
+  /// The first of the spots `gaps` × kAlong inside the piece whose w × h box is clear.
+  std::optional<Box> first_clear(const SideLine& e, bool across, double w, double h, Clearance clearance,
+                                 std::span<const double> gaps) const {
+    for (double gap : gaps)
+      for (double t : kAlong) {
+        const Box box = id_box(e.at(t), e.u, e.inward(), gap, across, w, h);
+        if (clear(box, clearance)) return box;
+      }
+    return std::nullopt;
   }
+
+  /// Just outside the cut, clear of the piece, its tabs and the ids already out there, with a leader when
+  /// it stands off the cut. A side whose tab is too small for its id has it beyond the tab, its leader (if
+  /// any) from the tab's height: the tab points to it and no line crosses the tab.
+  bool outside(const IdSlot& slot) {
+    const SideLine e = side_line(slot);
+    if (!(e.len > 0)) return false;
+    const auto& tab = ctx_.tabs[slot.glued][slot.side];
+    const std::string text = edge_id_text(slot.glued + 1);
+    const OutsideId id{e, tab ? tab->height : 0.0, text, estimate_text_width(text, ctx_.floor_h)};
+    for (const OutsideSpot& spot : outside_spots())
+      if (place_outside(id, spot)) return true;
+    return false;
+  }
+
+  bool ink_free(const std::vector<Vec2>& poly) const { return !faces_.overlaps(poly) && !tabs_.overlaps(poly); }
+
+  /// An id to go outside the cut of side `e`, from `start` mm out (the tab's height), `w` mm wide.
+  struct OutsideId {
+    SideLine e;
+    double start;
+    std::string text;
+    double w;
+  };
+
+  /// The id at `spot` if it and its leader keep 0.25 mm off the piece's ink.
+  bool place_outside(const OutsideId& id, const OutsideSpot& spot) {
+    const SideLine& e = id.e;
+    const double w = id.w;
+    const Vec2 from = e.at(spot.t) + e.outward() * id.start;
+    const Vec2 n_off = e.outward() * std::cos(spot.turn) + e.u * std::sin(spot.turn), u_off(-n_off.y(), n_off.x());
+    const Box box = id_box(from, -u_off, n_off, spot.gap, spot.across, w, ctx_.floor_h);
+    const std::vector<Vec2> room = polygon(grown(box, 0.25));
+    if (!ink_free(room)) return false;
+    const Vec2 foot = from + n_off * spot.gap;
+    if (spot.gap > 0.5) {
+      const Vec2 p = from + n_off * 0.05, q = foot - n_off * 0.25, side = u_off * 0.1;
+      if (!ink_free({p - side, p + side, q + side, q - side})) return false;
+      draft_.leaders.push_back({from, foot});
+    }
+    tabs_.add(room);
+    labels_.add(polygon(box));  // off the piece, as the tabs' ids
+    draft_.labels.push_back(id_fitted(id.text, box, w, ctx_.floor_h).label);
+    draft_.extra_ink.insert(draft_.extra_ink.end(), box.begin(), box.end());
+    ++ctx_.sheets.ids_outside;
+    return true;
+  }
+
+  /// No room at the floor clear of lines: at the floor over them (a number over a line still reads; a smaller
+  /// one does not), clear of cuts and then of the other ids where it can be, else on the middle of its edge.
+  void over_lines(const IdSlot& slot) {
+    auto fit = in_piece(slot, Clearance::Cuts, kCrowdedGaps);
+    if (!fit) fit = in_piece(slot, Clearance::None, kCrowdedGaps);
+    if (fit) return add(*fit);
+    const EdgeSide m = longest_member(slot);
+    const Vec2 a = corner(m.face, m.k), b = corner(m.face, m.k + 1);
+    const Vec2 u = (b - a).normalized(), n_in(-u.y(), u.x());
+    const std::string text = edge_id_text(slot.glued + 1);
+    const double w = estimate_text_width(text, ctx_.floor_h);
+    const Vec2 bottom = 0.5 * (a + b) + n_in * (0.25 * ctx_.floor_h + 0.15);
+    draft_.labels.push_back({text, bottom + n_in * (ctx_.floor_h / 2), u, ctx_.floor_h, w * 1.05, LabelKind::EdgeId});
+    labels_.add(polygon(text_box(bottom, u, n_in, w, ctx_.floor_h)));
+  }
+
+  const IdContext& ctx_;
+  int index_;
+  const NetPiece& piece_;
+  Draft& draft_;
+  const PolygonGrid& faces_;
+  PolygonGrid& tabs_;
+  PolygonGrid lines_, cut_lines_, labels_;
+};
+
+/// The warning for ids printed over lines: how many, at what size, on which pieces (the first 12).
+std::string crowded_warning(const std::vector<int>& crowded, int total, double min_font) {
+  std::string names;
+  int listed = 0;
+  for (size_t p = 0; p < crowded.size(); ++p)
+    if (crowded[p] > 0 && listed++ < 12)
+      names += (names.empty() ? "" : ", ") + piece_name(static_cast<int>(p)) + " (" + std::to_string(crowded[p]) + ")";
+  if (listed > 12) names += ", ...";
+  return std::to_string(total) + " edge id(s) have no room at " +
+         format_number(min_font, min_font == std::floor(min_font) ? 0 : 1) +
+         " pt and are printed over other lines, on piece(s) " + names + "; a larger size gives them room";
+}
+
+}  // namespace
+
+void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vector<PolygonGrid>& grids,
+                                 std::vector<PolygonGrid>& tab_grids, std::vector<Draft>& drafts) {
+  const int np = static_cast<int>(net_->pieces.size());
+  sheets_.ids_on_tabs = sheets_.ids_in_faces = sheets_.ids_outside = sheets_.ids_crowded = 0;
+  const IdContext ctx{*net_, glued_, topo_, tab_of, s, cap_height_mm(opt_.min_font), sheets_};
+  std::vector<int> crowded(np, 0);
+  for (int p = 0; p < np; ++p) {
+    crowded[p] = PieceIds(ctx, p, drafts[p], grids[p], tab_grids[p]).place_all();
+    sheets_.ids_crowded += crowded[p];
+  }
+  if (sheets_.ids_crowded > 0) sheets_.warnings.push_back(crowded_warning(crowded, sheets_.ids_crowded, opt_.min_font));
 }
 
 }  // namespace flowfold::layout_detail
