@@ -116,7 +116,9 @@ struct OutsideSpot {
 };
 
 /// Every spot outside the cut in the order tried: along the edge before across, near before far; turned
-/// (40° to either side) only from 1 mm out, where a leader shows which edge the id belongs to.
+/// (40° to either side) only from 1 mm out, where a leader shows which edge the id belongs to. Then, for an
+/// id that found none, the far ones: up to 8 mm out, turned up to 69°, from the edge's ends too (a leader
+/// out of a notch of the piece to free paper).
 const std::vector<OutsideSpot>& outside_spots() {
   static const std::vector<OutsideSpot> spots = [] {
     std::vector<OutsideSpot> v;
@@ -125,6 +127,12 @@ const std::vector<OutsideSpot>& outside_spots() {
         for (double turn : {0.0, 0.7, -0.7})
           for (int i = 0; i < kAlongOutside; ++i)
             if (turn == 0 || gap >= 1) v.push_back({across, gap, turn, kAlong[i]});
+    const auto tried = [](double gap, double turn, double t) { return gap <= 4.5 && std::abs(turn) < 1 && std::abs(t - 0.5) < 0.4; };
+    for (bool across : {false, true})
+      for (double gap : {1.8, 3.0, 4.5, 6.0, 8.0})
+        for (double turn : {0.0, 0.7, -0.7, 1.2, -1.2})
+          for (double t : kAlong)
+            if (!tried(gap, turn, t)) v.push_back({across, gap, turn, t});
     return v;
   }();
   return spots;
@@ -137,6 +145,13 @@ enum class Clearance {
   None,   ///< no line: a number across a fold still reads, two numbers on each other not
 };
 
+/// The ids with no room clear of lines at the floor, by what they are printed over.
+struct CrowdedIds {
+  int over_folds = 0;  ///< fold lines only: clear of cuts and ids, they read
+  int over_cuts = 0;   ///< cut lines (part of the number is cut off with the scrap), clear of ids
+  int over_ids = 0;    ///< other ids too: not clear of anything
+};
+
 /// What every piece's ids are placed with.
 struct IdContext {
   const Net& net;
@@ -146,6 +161,7 @@ struct IdContext {
   double s;        // mm per net unit
   double floor_h;  // the smallest cap height of an id (mm)
   Sheets& sheets;  // its id counters
+  CrowdedIds& crowded;
 };
 
 /// Places the name and the edge ids of one piece. Ids inside the piece keep clear of its drawn lines (cuts,
@@ -308,8 +324,28 @@ class PieceIds {
         if (across && (h > ctx_.floor_h || e.len > w)) continue;
         if (const auto box = first_clear(e, across, w, h, clearance, gaps)) return id_fitted(text, *box, w, h);
       }
-      if (h <= ctx_.floor_h) return std::nullopt;
+      if (h <= ctx_.floor_h) break;
     }
+    const double w = estimate_text_width(text, ctx_.floor_h);
+    if (const auto box = first_clear_turned(e, w, ctx_.floor_h, clearance, gaps)) return id_fitted(text, *box, w, ctx_.floor_h);
+    return std::nullopt;
+  }
+
+  /// At the floor, turned from the edge by up to 60° (its top away from the edge): a sliver of a fan has its
+  /// room along the fan's folds, not along its short outer edge.
+  std::optional<Box> first_clear_turned(const SideLine& e, double w, double h, Clearance clearance,
+                                        std::span<const double> gaps) const {
+    for (double turn : {0.35, -0.35, 0.7, -0.7, 1.05, -1.05}) {
+      const Vec2 u = e.u * std::cos(turn) + e.inward() * std::sin(turn), up(-u.y(), u.x());
+      const double reach = 0.5 * (w * std::abs(std::sin(turn)) + h * std::cos(turn));  // half its extent off the edge
+      for (double gap : gaps)
+        for (double t : kAlong) {
+          const Vec2 centre = e.at(t) + e.inward() * (gap + reach);
+          const Box box = text_box(centre - up * (h / 2), u, up, w, h);
+          if (clear(box, clearance)) return box;
+        }
+    }
+    return std::nullopt;
   }
 
   /// The first of the spots `gaps` × kAlong inside the piece whose w × h box is clear.
@@ -326,18 +362,21 @@ class PieceIds {
   /// Just outside the cut, clear of the piece, its tabs and the ids already out there, with a leader when
   /// it stands off the cut. A side whose tab is too small for its id has it beyond the tab, its leader (if
   /// any) from the tab's height: the tab points to it and no line crosses the tab.
-  bool outside(const IdSlot& slot) {
+  bool outside(const IdSlot& slot, bool over_tabs = false) {
     const SideLine e = side_line(slot);
     if (!(e.len > 0)) return false;
     const auto& tab = ctx_.tabs[slot.glued][slot.side];
     const std::string text = edge_id_text(slot.glued + 1);
     const OutsideId id{e, tab ? tab->height : 0.0, text, estimate_text_width(text, ctx_.floor_h)};
     for (const OutsideSpot& spot : outside_spots())
-      if (place_outside(id, spot)) return true;
+      if (place_outside(id, spot, over_tabs)) return true;
     return false;
   }
 
-  bool ink_free(const std::vector<Vec2>& poly) const { return !faces_.overlaps(poly) && !tabs_.overlaps(poly); }
+  /// Clear of the piece and its tabs (and the ids outside); `over_tabs`: of the piece and every id only.
+  bool ink_free(const std::vector<Vec2>& poly, bool over_tabs) const {
+    return !faces_.overlaps(poly) && (over_tabs ? !labels_.overlaps(poly) : !tabs_.overlaps(poly));
+  }
 
   /// An id to go outside the cut of side `e`, from `start` mm out (the tab's height), `w` mm wide.
   struct OutsideId {
@@ -348,18 +387,18 @@ class PieceIds {
   };
 
   /// The id at `spot` if it and its leader keep 0.25 mm off the piece's ink.
-  bool place_outside(const OutsideId& id, const OutsideSpot& spot) {
+  bool place_outside(const OutsideId& id, const OutsideSpot& spot, bool over_tabs) {
     const SideLine& e = id.e;
     const double w = id.w;
     const Vec2 from = e.at(spot.t) + e.outward() * id.start;
     const Vec2 n_off = e.outward() * std::cos(spot.turn) + e.u * std::sin(spot.turn), u_off(-n_off.y(), n_off.x());
     const Box box = id_box(from, -u_off, n_off, spot.gap, spot.across, w, ctx_.floor_h);
     const std::vector<Vec2> room = polygon(grown(box, 0.25));
-    if (!ink_free(room)) return false;
+    if (!ink_free(room, over_tabs)) return false;
     const Vec2 foot = from + n_off * spot.gap;
     if (spot.gap > 0.5) {
       const Vec2 p = from + n_off * 0.05, q = foot - n_off * 0.25, side = u_off * 0.1;
-      if (!ink_free({p - side, p + side, q + side, q - side})) return false;
+      if (!ink_free({p - side, p + side, q + side, q - side}, over_tabs)) return false;
       draft_.leaders.push_back({from, foot});
     }
     tabs_.add(room);
@@ -373,9 +412,20 @@ class PieceIds {
   /// No room at the floor clear of lines: at the floor over them (a number over a line still reads; a smaller
   /// one does not), clear of cuts and then of the other ids where it can be, else on the middle of its edge.
   void over_lines(const IdSlot& slot) {
-    auto fit = in_piece(slot, Clearance::Cuts, kCrowdedGaps);
-    if (!fit) fit = in_piece(slot, Clearance::None, kCrowdedGaps);
-    if (fit) return add(*fit);
+    if (const auto fit = in_piece(slot, Clearance::Cuts, kCrowdedGaps)) {
+      ++ctx_.crowded.over_folds;
+      return add(*fit);
+    }
+    if (const auto fit = in_piece(slot, Clearance::None, kCrowdedGaps)) {
+      ++ctx_.crowded.over_cuts;
+      return add(*fit);
+    }
+    if (outside(slot, true)) {
+      --ctx_.sheets.ids_outside;  // counted as crowded
+      ++ctx_.crowded.over_cuts;
+      return;
+    }
+    ++ctx_.crowded.over_ids;
     const EdgeSide m = longest_member(slot);
     const Vec2 a = corner(m.face, m.k), b = corner(m.face, m.k + 1);
     const Vec2 u = (b - a).normalized(), n_in(-u.y(), u.x());
@@ -395,17 +445,18 @@ class PieceIds {
   PolygonGrid lines_, cut_lines_, labels_;
 };
 
-/// The warning for ids printed over lines: how many, at what size, on which pieces (the first 12).
-std::string crowded_warning(const std::vector<int>& crowded, int total, double min_font) {
+/// The warning for ids printed over lines: how many, at what size, over what, on which pieces (the first 12).
+std::string crowded_warning(const std::vector<int>& per_piece, const CrowdedIds& kinds, int total, double min_font) {
   std::string names;
   int listed = 0;
-  for (size_t p = 0; p < crowded.size(); ++p)
-    if (crowded[p] > 0 && listed++ < 12)
-      names += (names.empty() ? "" : ", ") + piece_name(static_cast<int>(p)) + " (" + std::to_string(crowded[p]) + ")";
+  for (size_t p = 0; p < per_piece.size(); ++p)
+    if (per_piece[p] > 0 && listed++ < 12)
+      names += (names.empty() ? "" : ", ") + piece_name(static_cast<int>(p)) + " (" + std::to_string(per_piece[p]) + ")";
   if (listed > 12) names += ", ...";
   return std::to_string(total) + " edge id(s) have no room at " +
-         format_number(min_font, min_font == std::floor(min_font) ? 0 : 1) +
-         " pt and are printed over other lines, on piece(s) " + names + "; a larger size gives them room";
+         format_number(min_font, min_font == std::floor(min_font) ? 0 : 1) + " pt and are printed over other lines (" +
+         std::to_string(kinds.over_folds) + " over folds only, " + std::to_string(kinds.over_cuts) + " over cuts, " +
+         std::to_string(kinds.over_ids) + " over other ids), on piece(s) " + names + "; a larger size gives them room";
 }
 
 }  // namespace
@@ -414,13 +465,14 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
                                  std::vector<PolygonGrid>& tab_grids, std::vector<Draft>& drafts) {
   const int np = static_cast<int>(net_->pieces.size());
   sheets_.ids_on_tabs = sheets_.ids_in_faces = sheets_.ids_outside = sheets_.ids_crowded = 0;
-  const IdContext ctx{*net_, glued_, topo_, tab_of, s, cap_height_mm(opt_.min_font), sheets_};
+  CrowdedIds kinds;
+  const IdContext ctx{*net_, glued_, topo_, tab_of, s, cap_height_mm(opt_.min_font), sheets_, kinds};
   std::vector<int> crowded(np, 0);
   for (int p = 0; p < np; ++p) {
     crowded[p] = PieceIds(ctx, p, drafts[p], grids[p], tab_grids[p]).place_all();
     sheets_.ids_crowded += crowded[p];
   }
-  if (sheets_.ids_crowded > 0) sheets_.warnings.push_back(crowded_warning(crowded, sheets_.ids_crowded, opt_.min_font));
+  if (sheets_.ids_crowded > 0) sheets_.warnings.push_back(crowded_warning(crowded, kinds, sheets_.ids_crowded, opt_.min_font));
 }
 
 }  // namespace flowfold::layout_detail

@@ -93,15 +93,17 @@ Sheets default_sheets(const std::string& path, int faces) {
 
 TEST_CASE("edge ids on fine real meshes at the defaults: few with a line through them, none below the floor") {
   // Measured (session 17) with the placement before it, ids with a cut / any line through them: the bunny
-  // 5 / 22 of 284, the spider 7 / 12 of 334, 3DSMaxExport 95 / 331 of 1 402; with it 0 / 11, 1 / 6, 15 / 161.
+  // 5 / 22 of 284, the spider 7 / 12 of 334, 3DSMaxExport 95 / 331 of 1 402; with it 0 / 11, 1 / 6, 15 / 161;
+  // session 18 (ids turned inside a face, farther out with a leader, over a tab before over an id): 0 / 5,
+  // 0 / 1, 10 / 103.
   struct Case {
     const char* rel;
     int faces;
     double max_over_cuts, max_over_lines;  // fractions of the ids
   };
-  for (const Case& k : {Case{"bunny/bunny.obj", 282, 0.008, 0.055},
-                        Case{"assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj", 320, 0.01, 0.027},
-                        Case{"assimp-testmodels/root/usr/share/assimp/models/STL/3DSMaxExport.STL", 1358, 0.03, 0.18}}) {
+  for (const Case& k : {Case{"bunny/bunny.obj", 282, 0.004, 0.03},
+                        Case{"assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj", 320, 0.002, 0.01},
+                        Case{"assimp-testmodels/root/usr/share/assimp/models/STL/3DSMaxExport.STL", 1358, 0.01, 0.1}}) {
     const std::string path = flowfold::test::fetched_model_or_skip(k.rel);
     if (path.empty()) continue;
     CAPTURE(k.rel);
