@@ -9,7 +9,8 @@ gzipped: zcat .../dragon_vrip_res2.ply.gz > res2.ply).
 For each real model: wall seconds (median of RUNS, default 3), faces unfolded (after `--faces auto`), pieces,
 pages, the median printed edge, the median and smallest edge-id font size read back from the PDF (qpdf's
 uncompressed form: the text matrices of digit-only text runs, as tests/cli/test_labels_tabs.cpp does), tab
-coverage (glued edges with a tab, from the run's own warning), and edge ids printed over lines. Markdown table
+coverage (glued edges with a tab, from the run's own warning), and edge ids printed over lines (what they are over
+when the run says: fold lines only, cut lines, other ids). Markdown table
 on stdout.
 """
 import math
@@ -99,10 +100,12 @@ def main():
                 dropped, wanted = int(left.group(1)), int(left.group(2))
                 tabs = f"{100.0 * (wanted - dropped) / wanted:.0f} % ({dropped} of {wanted} left out)"
             crowded = grab(r"([0-9]+) edge id\(s\) have no room", "0")
+            kinds = re.search(r"\(([0-9]+) over folds only, ([0-9]+) over cuts, ([0-9]+) over other ids\)", err)
+            over = f" ({kinds.group(1)} folds only, {kinds.group(2)} cuts, {kinds.group(3)} ids)" if kinds else ""
             sizes = id_sizes(pdf) if os.path.exists(pdf) else []
             ids = f"{statistics.median(sizes):.1f} / {min(sizes):.1f}" if sizes else "-"
             name = os.path.basename(rel)
-            print(f"| {name} | {faces_in} | {faces} | {pieces} | {pages} | {edge} | {ids} | {tabs} | {crowded} of {2 * glued} | {statistics.median(seconds):.2f} |")
+            print(f"| {name} | {faces_in} | {faces} | {pieces} | {pages} | {edge} | {ids} | {tabs} | {crowded} of {2 * glued}{over} | {statistics.median(seconds):.2f} |")
             sys.stdout.flush()
 
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "layout/layout.h"
 #include "layout/layout_test_nets.h"
@@ -55,7 +57,19 @@ bool crosses(const InkBox& b, const Segment& s, double inset) {
 
 struct IdCounts {
   int ids = 0, over_cuts = 0, over_lines = 0, below_floor = 0, crowded = 0;
+  int said_over_folds = -1, said_over_cuts = -1, said_over_ids = -1;  // the warning's counts, -1 if none
 };
+
+/// The warning's "(F over folds only, C over cuts, I over other ids)" read into `c`.
+void read_crowded_warning(const Sheets& sheets, IdCounts& c) {
+  for (const std::string& w : sheets.warnings)
+    if (w.find("have no room") != std::string::npos) {
+      const size_t at = w.find(" pt and are printed over other lines (");
+      if (at == std::string::npos) return;
+      std::sscanf(w.c_str() + at, " pt and are printed over other lines (%d over folds only, %d over cuts, %d over other ids)",
+                  &c.said_over_folds, &c.said_over_cuts, &c.said_over_ids);
+    }
+}
 
 /// Every edge id of `sheets`: how many have a cut line (piece or tab outline) through their ink, how many
 /// any drawn line (cut or fold), and how many are below the 6 pt floor.
@@ -76,6 +90,7 @@ IdCounts count_ids(const Sheets& sheets) {
       c.over_lines += cut || fold;
     }
   c.crowded = sheets.ids_crowded;
+  read_crowded_warning(sheets, c);
   return c;
 }
 
@@ -114,7 +129,12 @@ TEST_CASE("edge ids on fine real meshes at the defaults: few with a line through
     CHECK(c.below_floor == 0);
     CHECK(c.over_cuts <= k.max_over_cuts * c.ids);
     CHECK(c.over_lines <= k.max_over_lines * c.ids);
-    // The run reports every id it could not keep clear of lines: at least those found here.
+    // The run reports every id it could not keep clear of lines: at least those found here; and what they
+    // are over: every id with a cut through it is among those it says are over cuts or over other ids.
     CHECK(c.crowded >= c.over_lines);
+    if (c.crowded > 0) {
+      CHECK(c.said_over_folds + c.said_over_cuts + c.said_over_ids == c.crowded);
+      CHECK(c.over_cuts <= c.said_over_cuts + c.said_over_ids);
+    }
   }
 }
