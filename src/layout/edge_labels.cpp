@@ -186,7 +186,8 @@ class PieceIds {
       if (!near_edge(slot)) rest.push_back(slot);
     for (const IdSlot& slot : rest)
       if (const auto fit = in_piece(slot, Clearance::Lines, kInsideGaps)) place_inside(*fit);
-      else if (!outside(slot)) crowded.push_back(slot);
+      else if (outside(slot, false)) ++ctx_.sheets.ids_outside;
+      else crowded.push_back(slot);
     for (const IdSlot& slot : crowded) over_lines(slot);
     return static_cast<int>(crowded.size());
   }
@@ -361,8 +362,9 @@ class PieceIds {
 
   /// Just outside the cut, clear of the piece, its tabs and the ids already out there, with a leader when
   /// it stands off the cut. A side whose tab is too small for its id has it beyond the tab, its leader (if
-  /// any) from the tab's height: the tab points to it and no line crosses the tab.
-  bool outside(const IdSlot& slot, bool over_tabs = false) {
+  /// any) from the tab's height: the tab points to it and no line crosses the tab. `over_tabs`: it may lie
+  /// over the piece's tabs (still clear of its faces and every id), for an id that has no other place.
+  bool outside(const IdSlot& slot, bool over_tabs) {
     const SideLine e = side_line(slot);
     if (!(e.len > 0)) return false;
     const auto& tab = ctx_.tabs[slot.glued][slot.side];
@@ -405,7 +407,6 @@ class PieceIds {
     labels_.add(polygon(box));  // off the piece, as the tabs' ids
     draft_.labels.push_back(id_fitted(id.text, box, w, ctx_.floor_h).label);
     draft_.extra_ink.insert(draft_.extra_ink.end(), box.begin(), box.end());
-    ++ctx_.sheets.ids_outside;
     return true;
   }
 
@@ -421,7 +422,6 @@ class PieceIds {
       return add(*fit);
     }
     if (outside(slot, true)) {
-      --ctx_.sheets.ids_outside;  // counted as crowded
       ++ctx_.crowded.over_cuts;
       return;
     }
