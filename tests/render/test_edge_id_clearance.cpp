@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "layout/layout.h"
 #include "layout/layout_test_nets.h"
@@ -55,7 +57,19 @@ bool crosses(const InkBox& b, const Segment& s, double inset) {
 
 struct IdCounts {
   int ids = 0, over_cuts = 0, over_lines = 0, below_floor = 0, crowded = 0;
+  int said_over_folds = -1, said_over_cuts = -1, said_over_ids = -1;  // the warning's counts, -1 if none
 };
+
+/// The warning's "(F over folds only, C over cuts, I over other ids)" read into `c`.
+void read_crowded_warning(const Sheets& sheets, IdCounts& c) {
+  for (const std::string& w : sheets.warnings)
+    if (w.find("have no room") != std::string::npos) {
+      const size_t at = w.find(" pt and are printed over other lines (");
+      if (at == std::string::npos) return;
+      std::sscanf(w.c_str() + at, " pt and are printed over other lines (%d over folds only, %d over cuts, %d over other ids)",
+                  &c.said_over_folds, &c.said_over_cuts, &c.said_over_ids);
+    }
+}
 
 /// Every edge id of `sheets`: how many have a cut line (piece or tab outline) through their ink, how many
 /// any drawn line (cut or fold), and how many are below the 6 pt floor.
@@ -76,6 +90,7 @@ IdCounts count_ids(const Sheets& sheets) {
       c.over_lines += cut || fold;
     }
   c.crowded = sheets.ids_crowded;
+  read_crowded_warning(sheets, c);
   return c;
 }
 
@@ -93,15 +108,17 @@ Sheets default_sheets(const std::string& path, int faces) {
 
 TEST_CASE("edge ids on fine real meshes at the defaults: few with a line through them, none below the floor") {
   // Measured (session 17) with the placement before it, ids with a cut / any line through them: the bunny
-  // 5 / 22 of 284, the spider 7 / 12 of 334, 3DSMaxExport 95 / 331 of 1 402; with it 0 / 11, 1 / 6, 15 / 161.
+  // 5 / 22 of 284, the spider 7 / 12 of 334, 3DSMaxExport 95 / 331 of 1 402; with it 0 / 11, 1 / 6, 15 / 161;
+  // session 18 (ids turned inside a face, farther out with a leader, over a tab before over an id): 0 / 5,
+  // 0 / 1, 10 / 103.
   struct Case {
     const char* rel;
     int faces;
     double max_over_cuts, max_over_lines;  // fractions of the ids
   };
-  for (const Case& k : {Case{"bunny/bunny.obj", 282, 0.008, 0.055},
-                        Case{"assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj", 320, 0.01, 0.027},
-                        Case{"assimp-testmodels/root/usr/share/assimp/models/STL/3DSMaxExport.STL", 1358, 0.03, 0.18}}) {
+  for (const Case& k : {Case{"bunny/bunny.obj", 282, 0.004, 0.03},
+                        Case{"assimp-testmodels/root/usr/share/assimp/models/OBJ/spider.obj", 320, 0.002, 0.01},
+                        Case{"assimp-testmodels/root/usr/share/assimp/models/STL/3DSMaxExport.STL", 1358, 0.01, 0.1}}) {
     const std::string path = flowfold::test::fetched_model_or_skip(k.rel);
     if (path.empty()) continue;
     CAPTURE(k.rel);
@@ -112,7 +129,12 @@ TEST_CASE("edge ids on fine real meshes at the defaults: few with a line through
     CHECK(c.below_floor == 0);
     CHECK(c.over_cuts <= k.max_over_cuts * c.ids);
     CHECK(c.over_lines <= k.max_over_lines * c.ids);
-    // The run reports every id it could not keep clear of lines: at least those found here.
+    // The run reports every id it could not keep clear of lines: at least those found here; and what they
+    // are over: every id with a cut through it is among those it says are over cuts or over other ids.
     CHECK(c.crowded >= c.over_lines);
+    if (c.crowded > 0) {
+      CHECK(c.said_over_folds + c.said_over_cuts + c.said_over_ids == c.crowded);
+      CHECK(c.over_cuts <= c.said_over_cuts + c.said_over_ids);
+    }
   }
 }
