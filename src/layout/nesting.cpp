@@ -154,8 +154,8 @@ Raster rasterise(const NestShape& shape, double angle, double cell, double gap, 
   return r;
 }
 
-/// The cells a shape's box covers turned by `angle`, as rasterise counts them (without drawing it).
-std::pair<int, int> box_cells(const NestShape& shape, double angle, double cell) {
+/// The extent (width, height) of a shape's ink turned by `angle`; nullopt without ink.
+std::optional<Vec2> turned_extent(const NestShape& shape, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
   Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
   for (const auto& part : shape.parts)
@@ -163,30 +163,42 @@ std::pair<int, int> box_cells(const NestShape& shape, double angle, double cell)
       const Vec2 t = turned(p, c, s);
       lo = lo.cwiseMin(t), hi = hi.cwiseMax(t);
     }
-  if (!(lo.x() <= hi.x())) return {0, 0};
-  return {static_cast<int>(std::floor((hi.x() - lo.x()) / cell)) + 1,
-          static_cast<int>(std::floor((hi.y() - lo.y()) / cell)) + 1};
+  if (!(lo.x() <= hi.x())) return std::nullopt;
+  return Vec2(hi - lo);
 }
 
-/// A turn in which the shape's ink fits a `w` × `h` area when none of the nesting's turns does (a long thin
-/// piece along the page's diagonal, which would otherwise be tiled over pages it leaves mostly empty): the
-/// turn of the most slack, searched in steps of a quarter degree over half a turn; nullopt when none fits.
-std::optional<double> fitting_turn(const NestShape& shape, double w, double h) {
+/// The cells a shape's box covers turned by `angle`, as rasterise counts them (without drawing it).
+std::pair<int, int> box_cells(const NestShape& shape, double angle, double cell) {
+  const std::optional<Vec2> extent = turned_extent(shape, angle);
+  if (!extent) return {0, 0};
+  return {static_cast<int>(std::floor(extent->x() / cell)) + 1, static_cast<int>(std::floor(extent->y() / cell)) + 1};
+}
+
+/// Turns in which the shape's ink fits a `w` × `h` area when none of the nesting's turns does (a long thin
+/// piece along the page's diagonal, which would otherwise be tiled over pages it leaves mostly empty),
+/// searched in steps of a quarter degree over half a turn; empty when none fits. Of each run of turns that
+/// fit (a needle has two, leaning either way), the one that leaves the widest band beside it (the most slack
+/// across one side, the other filled), then that turned by half a turn: needles lean side by side, several
+/// to a page, where turned to the most slack on both sides each took the page's diagonal alone.
+/// \pre turn 0 does not fit (so no run wraps around).
+std::vector<double> fitting_turns(const NestShape& shape, double w, double h) {
   constexpr int kSteps = 720;
-  std::optional<double> best;
-  double best_slack = 0;
-  for (int k = 0; k < kSteps; ++k) {
-    const double angle = kPi * k / kSteps, c = std::cos(angle), s = std::sin(angle);
-    Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
-    for (const auto& part : shape.parts)
-      for (const Vec2& p : part) {
-        const Vec2 t = turned(p, c, s);
-        lo = lo.cwiseMin(t), hi = hi.cwiseMax(t);
-      }
-    const double slack = std::min(w - (hi.x() - lo.x()), h - (hi.y() - lo.y()));
-    if (slack > best_slack) best_slack = slack, best = angle;
+  std::vector<double> out;
+  int best = -1;  // of the run under way
+  double best_band = 0;
+  for (int k = 0; k <= kSteps; ++k) {
+    const std::optional<Vec2> extent = k < kSteps ? turned_extent(shape, kPi * k / kSteps) : std::nullopt;
+    const double slack_x = extent ? w - extent->x() : -1, slack_y = extent ? h - extent->y() : -1;
+    if (std::min(slack_x, slack_y) > 0) {
+      const double band = std::max(slack_x, slack_y);
+      if (best < 0 || band > best_band) best_band = band, best = k;
+    } else if (best >= 0) {  // a run ends
+      out.push_back(kPi * best / kSteps);
+      out.push_back(kPi * best / kSteps + kPi);
+      best = -1;
+    }
   }
-  return best;
+  return out;
 }
 
 /// One page's grid: occupied cells and, per cell, how many free cells run from it to the right.
@@ -377,18 +389,20 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, 
       const auto [w, h] = box_cells(shapes[i], angle, opt.cell);
       return w <= empty_other.W && h <= empty_other.H;
     };
-    std::optional<double> start = 0;
     bool fits = false;
     for (int k = 0; k < turns * step && !fits; ++k) fits = fits_empty_turned(2 * kPi * k / (turns * step));
-    // Else the same turns, started from one that fits (two cells short of the page: the raster rounds up).
-    if (!fits) start = fitting_turn(shapes[i], (empty_other.W - 2) * opt.cell, (empty_other.H - 2) * opt.cell);
-    if (!start) {  // it fits no page: turn 0 alone, whose cells order the shapes (a large piece's 16 turns took
-                   // most of a layout's time where many were tiled)
-      rasters[i].push_back(rasterise(shapes[i], 0, opt.cell, opt.gap, g));
+    if (fits) {
+      for (int k = 0; k < turns * step; ++k)
+        rasters[i].push_back(rasterise(shapes[i], 2 * kPi * k / (turns * step), opt.cell, opt.gap, g));
       continue;
     }
-    for (int k = 0; k < turns * step; ++k)
-      rasters[i].push_back(rasterise(shapes[i], *start + 2 * kPi * k / (turns * step), opt.cell, opt.gap, g));
+    // Else only turns that fit (two cells short of the page: the raster rounds up); with the search's step 2
+    // the plain passes take one of each lean.
+    for (const double angle : fitting_turns(shapes[i], (empty_other.W - 2) * opt.cell, (empty_other.H - 2) * opt.cell))
+      rasters[i].push_back(rasterise(shapes[i], angle, opt.cell, opt.gap, g));
+    // Fitting no page: turn 0 alone, whose cells order the shapes (a large piece's 16 turns took most of a
+    // layout's time where many were tiled).
+    if (rasters[i].empty()) rasters[i].push_back(rasterise(shapes[i], 0, opt.cell, opt.gap, g));
   }
   auto sorted_by = [&](auto key) {
     std::vector<int> order(shapes.size());

@@ -163,6 +163,20 @@ TEST_CASE("nesting turns sticks that fit in no eighth or sixteenth turn along th
   CHECK(nest_shapes({longer}, first, other, opt).placements[0].bin == -1);
 }
 
+TEST_CASE("nesting leans needles that fit only off the eighth turns side by side, many to a page") {
+  // 16 sticks of 290 × 6 mm on a 190 × 277 mm page: turned to the most slack on both sides (near the
+  // diagonal, some 20 mm each) a stick leaves room for few beside it; turned steeply, its ends at the page's
+  // top and bottom, it leaves a band some 80 mm wide, where the others lean side by side.
+  std::vector<NestShape> sticks(16);
+  for (size_t i = 0; i < sticks.size(); ++i) sticks[i].parts = {rect(0, 0, 290, 6), rect(140, 6, 150, 6.0 + 0.5 * i)};
+  const Rect page{10, 10, 200, 287};
+  const NestOptions opt{3, 0.5, 8};
+  const NestResult r = nest_shapes(sticks, page, page, opt);
+  check_nesting(sticks, r, page, page, opt.gap);
+  CHECK(r.bins <= 3);  // 5 when each took the turn of the most slack on both sides
+  for (const NestPlacement& p : r.placements) CHECK(p.bin >= 0);  // none tiled
+}
+
 TEST_CASE("nesting fills pages: triangles of a strip pair up, page area used well beyond their boxes") {
   // 60 right triangles 40 × 40 mm: their boxes cover 1 600 mm² each, the triangles half that; pairs turned
   // against each other fill a box each. A 190 × 270 page holds 4 × 6 = 24 boxes, so boxes need 3 pages.
