@@ -3,7 +3,9 @@
 // another's concavities and free corners. A pure function over shapes (no layout state), raster based: each
 // shape's ink is rasterised conservatively onto a grid of `cell` mm, grown by the gap, and placed
 // bottom-left (lowest reach down the page, then leftmost) on the first page where it fits, in one of
-// `rotations` turns. Largest shapes first; with `search`, other orders and finer turns too. Deterministic.
+// `rotations` turns (a shape that fits an empty page in none of them, a needle longer than the page: in the
+// steepest turns that fit, leaning either way). Largest shapes first; with `search`, other orders and finer
+// turns too. Deterministic.
 #include <cstdint>
 #include <vector>
 
