@@ -484,9 +484,13 @@ Run choose_round(std::vector<Run> rounds, double min_edge) {
 constexpr double kMaxEnlarge = 3.0;
 
 // Another round is taken when its Hausdorff distance to what the rounds decimate from is at most this many
-// times the chosen round's, plus kCloseAbove of the diagonal.
+// times the chosen round's, plus kCloseAbove of the diagonal, or within kHandAccuracy of the model on the sheet.
 constexpr double kCloser = 1.25;
 constexpr double kCloseAbove = 0.003;
+// mm: a paper model cut and glued by hand is about this far from its net's shape anyway (card a third of a
+// millimetre thick, each fold rounded), so a round this close to the model on the sheet is close enough
+// (openscad's wing, 2.4 mm thick at the page's size: its 0.4–1.9 mm edges collapsed move it 1.0 mm).
+constexpr double kHandAccuracy = 1.0;
 
 // The round written may leave tabs out for two reasons a second decimation of its face count can remove
 // (RoundRequest): sharp edges kept by the first tiers of --faces auto (bends over 60°, then 75°) keep short
@@ -497,8 +501,6 @@ constexpr double kCloseAbove = 0.003;
 // and move far.
 bool wants_tabs(const Run& run) { return run.budget.decimated && tab_coverage(run.sheets) < kCoverageWanted; }
 
-// Edges printed shorter than this (mm) have no room for a 45° tab of 1 mm (the layout's smallest).
-constexpr double kNoTabEdge = 2.0;
 // A second decimation is unfolded only when it has at most this share of the first's edges too short for a tab
 // (an unfold of a model of many parts can take half a minute: assimp's regr01).
 constexpr double kFewerShort = 0.7;
@@ -519,7 +521,8 @@ bool better_round(const Run& candidate, const Run& run, const Mesh& source, doub
     return false;
   const double now = relative_hausdorff(source.positions, source.faces, run.mesh.positions, run.mesh.faces);
   const double then = relative_hausdorff(source.positions, source.faces, candidate.mesh.positions, candidate.mesh.faces);
-  return then <= kCloser * now + kCloseAbove;
+  const double diagonal_mm = bounding_box(source.positions).diagonal() * candidate.sheets.scale;
+  return then <= kCloser * now + kCloseAbove || then * diagonal_mm <= kHandAccuracy;
 }
 
 // Even decimated, a model can stay below --min-edge at the scale that fits it on a page, and nobody can cut

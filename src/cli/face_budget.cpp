@@ -84,19 +84,25 @@ Mesh decimated(const Mesh& mesh, int target, double& angle, double short_edge_fr
 }
 
 // A handle round which a loop shorter than this many median edges runs is a tunnel stuck as a knot of tiny
-// faces; edges under kShortEdge × the median are collapsed after it is cut (RoundRequest::thin_knots).
+// faces; edges under kShortEdge × the median, and under kNoTabEdge on paper, are collapsed after it is cut
+// (RoundRequest::thin_knots). A model's own thickness can be under a quarter of its median edge (openscad's
+// wing: 2.4 mm of 19.4): collapsed, it flattened the wing by its whole thickness.
 constexpr double kTunnelLoop = 1.0;
 constexpr double kShortEdge = 0.25;
 
 // `decimated`, and with `thin_knots` each tiny tunnel cut and closed and the mesh decimated again to `target`
-// with the short-edge pass: the knot of tiny faces a tunnel kept thins out once it is no handle.
-Mesh decimated_for_paper(const Mesh& source, int target, double& angle, bool thin_knots, ScanCleanupReport& report) {
+// with the short-edge pass: the knot of tiny faces a tunnel kept thins out once it is no handle. `scale` is
+// the round's mm per model unit (0: unknown).
+Mesh decimated_for_paper(const Mesh& source, int target, double& angle, bool thin_knots, double scale,
+                         ScanCleanupReport& report) {
   Mesh out = decimated(source, target, angle);
   if (!thin_knots) return out;
   report.tunnels_cut += cut_small_handles(out, kTunnelLoop * median_edge_length(out));
   ValidateOptions repair;
   validate_mesh(out, repair);
-  return decimated(out, target, angle, kShortEdge);
+  const double median = median_edge_length(out);
+  const double fraction = scale > 0 && median > 0 ? std::min(kShortEdge, kNoTabEdge / (scale * median)) : kShortEdge;
+  return decimated(out, target, angle, fraction);
 }
 
 // A part decimated with the rest keeps the faces its shape's error asks for, not those its size on paper
@@ -341,7 +347,7 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
   const auto round_start = Clock::now();  // the shared work is counted once, below
   report.cleanup = shared.cleanup;
   double angle = std::max(request.feature_angle, shared.feature_angle);  // from where the shared decimation served
-  Mesh out = decimated_for_paper(source, target, angle, o.faces == "auto" && request.thin_knots, report.cleanup);
+  Mesh out = decimated_for_paper(source, target, angle, o.faces == "auto" && request.thin_knots, scale, report.cleanup);
   // The median edge grows more slowly than the square root rule says (collapses leave edges uneven):
   // correct from what came out, a few times at most, while the decimater still reaches its targets.
   for (int round = 0; o.faces == "auto" && exact_target <= 0 && round < 3; ++round) {
@@ -349,7 +355,7 @@ Mesh apply_face_budget(const Mesh& mesh, const FaceBudgetOptions& o, const Layou
     if (!(reached > 0) || reached >= o.min_edge || out.num_faces() > 1.05 * target || target <= 4) break;
     target = faces_for_min_edge(target, reached, o.min_edge);
     report.cleanup.tunnels_cut = 0;  // the tunnels of the decimation kept, not of every try
-    out = decimated_for_paper(source, target, angle, o.faces == "auto" && request.thin_knots, report.cleanup);
+    out = decimated_for_paper(source, target, angle, o.faces == "auto" && request.thin_knots, scale, report.cleanup);
   }
   report.floored = o.faces == "auto" && out.num_faces() > 1.05 * target;
   if (o.faces == "auto") out = small_parts_thinned(out, scale, o.min_edge, angle);

@@ -13,6 +13,9 @@
 
 namespace flowfold::cli {
 
+/// mm: an edge printed shorter than this has no room for a 45° tab of 1 mm (the layout's smallest).
+constexpr double kNoTabEdge = 2.0;
+
 struct FaceBudgetOptions {
   std::string faces = "auto";  ///< N, auto or all
   bool faces_given = false;    ///< --faces was on the command line (then --net-json alone decimates too)
@@ -82,7 +85,8 @@ struct RoundRequest {
   double feature_angle = 0;  ///< > 0: keep only bends sharper than that (180: none), or the shared one's if wider
   /// (auto only) After decimating, cut the handles a loop shorter than the median edge goes round (a scan's
   /// tunnels, each a knot of tiny faces), close both sides, and decimate again collapsing every edge under a
-  /// quarter of the median where no sliver comes of it (mesh/small_handles.h, DecimateOptions).
+  /// quarter of the median, and under kNoTabEdge at the round's scale, where no sliver comes of it
+  /// (mesh/small_handles.h, DecimateOptions).
   bool thin_knots = false;
 };
 

@@ -268,7 +268,7 @@ void collapse_short_edges(OMesh& om, const DecimateOptions& options, OpenMesh::F
 
 Mesh decimate_mesh(const Mesh& mesh, const DecimateOptions& options) {
   if (options.target_faces < 4) throw UsageError("--faces must be at least 4");
-  if (mesh.num_faces() <= options.target_faces) {
+  if (mesh.num_faces() <= options.target_faces && !(options.short_edge_fraction > 0)) {
     Mesh copy = mesh;
     for (int f = 0; f < copy.num_faces(); ++f) copy.face_id[f] = f;
     return copy;

@@ -26,7 +26,8 @@ struct DecimateOptions {
   double max_aspect = 0;
   /// When > 0, after the quadric collapses every edge shorter than this × the median edge is collapsed,
   /// shortest first, where no sliver comes of it (max_aspect) and features stay: no normal guard, so a scan's
-  /// crumpled knots thin out. The face count may end below the target. 0: quadric collapses only.
+  /// crumpled knots thin out; also on a mesh already at or below the target. The face count may end below the
+  /// target. 0: quadric collapses only.
   double short_edge_fraction = 0;
   /// Return what was reached when the target cannot be met, instead of throwing.
   bool best_effort = false;

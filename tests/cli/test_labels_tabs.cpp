@@ -163,10 +163,12 @@ TEST_CASE("real models decimated to a buildable size: ids at the floor, tabs on 
 TEST_CASE("real models with no options at all: ids at the floor, tabs on 95 % of glued edges, read from the files") {
   // What a first-time user gets (issue 18): decimated by --faces auto to --min-edge 8 mm, fitted to the page.
   // The bunny comes to 192 faces, the spider to 312 in 18 pieces, the TARDIS to 140 (bench/buildable_defaults.py);
-  // Wuson to 230 keeping no bend (its 60° creases kept short edges: 93 % of its glued edges had a tab).
+  // Wuson to 230 keeping no bend (its 60° creases kept short edges: 93 % of its glued edges had a tab); the
+  // wing, 2.4 mm thick on the page, to 56 with its 0.4-1.9 mm edges collapsed (89 % when they were kept).
   for (const char* model : {"bunny/bunny.obj", "assimp-testmodels/root/usr/share/assimp/models/STL/Spider_binary.stl",
                             "assimp-testmodels/root/usr/share/assimp/models/OFF/Wuson.off",
-                            "openscad-testing-data/root/usr/share/openscad/testdata/scad/misc/bad-stl-tardis.stl"}) {
+                            "openscad-testing-data/root/usr/share/openscad/testdata/scad/misc/bad-stl-tardis.stl",
+                            "openscad-testing-data/root/usr/share/openscad/testdata/scad/misc/bad-stl-wing.stl"}) {
     const std::string path = fetched_model(model);
     if (path.empty()) {
       MESSAGE("FLOWFOLD_TEST_MODELS not set or lacks " << model << ": skipped");

@@ -128,3 +128,23 @@ TEST_CASE("the short-edge pass collapses a knot of tiny faces the quadric collap
   CHECK(boundary == 0);
   CHECK(thinned.num_vertices() - topo.num_edges() + thinned.num_faces() == 2);  // still a sphere
 }
+
+TEST_CASE("the short-edge pass runs on a mesh already at its target count") {
+  // The main job's third decimation of a round asks for the count the round has: the pass must still run
+  // (it was skipped, and openscad's wing kept its 0.4 mm edges).
+  const Mesh knotted = with_knot(make_icosphere(2), 7, 6);
+  const double median = median_edge_length(knotted);
+  REQUIRE(edges_under(knotted, 0.25 * median) > 0);
+  DecimateOptions o;
+  o.target_faces = knotted.num_faces();
+  o.best_effort = true;
+  o.max_aspect = 15;
+  o.short_edge_fraction = 0.25;
+  const Mesh thinned = decimate_mesh(knotted, o);
+  CHECK(edges_under(thinned, 0.25 * median_edge_length(thinned)) == 0);
+  CHECK(thinned.num_faces() < knotted.num_faces());
+  const Topology topo = build_topology(thinned.num_vertices(), thinned.faces);
+  CHECK(thinned.num_vertices() - topo.num_edges() + thinned.num_faces() == 2);
+  o.short_edge_fraction = 0;
+  CHECK(decimate_mesh(knotted, o).num_faces() == knotted.num_faces());  // without the pass: a copy
+}
