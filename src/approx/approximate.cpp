@@ -5,14 +5,16 @@
 #include "approx/hausdorff.h"
 #include "approx/prim_tree.h"
 #include "core/clock.h"
+#include "core/work_clock.h"
 #include "unfold/tabu.h"
 
 namespace flowfold {
 
 ApproximateResult unfold_by_approximation(const Mesh& mesh, const Topology& topo, const ApproximateOptions& options) {
   const auto t0 = Clock::now();
+  const double w0 = WorkClock::now();  // the budget is counted work (core/work_clock.h)
   const bool timed = options.time_limit > 0.0;
-  auto remaining = [&] { return timed ? options.time_limit - seconds_since(t0) : 0.0; };
+  auto remaining = [&] { return timed ? options.time_limit - work_seconds_since(w0) : 0.0; };
   const std::string flow_label = flow_name(options.flow);
 
   ApproximateResult result;

@@ -19,9 +19,9 @@ struct ApproximateOptions {
   FlowOptions flow_options;
   ScheduleOptions schedule;
   std::uint64_t seed = 1;
-  double time_limit = 60.0;       ///< seconds for the whole pipeline (forward, unfold, reverse); <= 0: none
+  double time_limit = 60.0;       ///< seconds of Tabu work (core/work_clock.h) for the whole pipeline; <= 0: none
   double step_time_limit = 0.0;   ///< seconds of Tabu per reverse step; <= 0: an even share of what is left
-  long step_max_iterations = 0;   ///< Tabu iterations per step (0: none); set it for byte-reproducible runs
+  long step_max_iterations = 0;   ///< Tabu iterations per step (0: none)
   ProgressCallback progress;
 };
 

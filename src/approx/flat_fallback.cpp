@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "approx/sub_mesh.h"
-#include "core/clock.h"
+#include "core/work_clock.h"
 #include "mesh/topology.h"
 #include "unfold/flat_region_split.h"
 #include "unfold/net_overlap_index.h"
@@ -55,7 +55,7 @@ int free_flat_faces_where_needed(const Mesh& mesh, const TabuOptions& tabu, cons
   std::vector<int> failing;
   for (int k = 0; k < static_cast<int>(piece_overlaps.size()); ++k)
     if (piece_overlaps[k] > 0) failing.push_back(k);
-  const auto t0 = Clock::now();
+  const double w0 = WorkClock::now();  // the budget is counted work (core/work_clock.h)
   int solved = 0;
   for (std::size_t i = 0; i < failing.size(); ++i) {
     const int piece = failing[i];
@@ -91,7 +91,7 @@ int free_flat_faces_where_needed(const Mesh& mesh, const TabuOptions& tabu, cons
       if (stage != Stage::kFreeAll && o.stall_factor > 0) o.stall_factor = std::max<long>(1, o.stall_factor / 5);
       if (cuts_across(stage)) o.stall_min_work = tabu.stall_min_work / 10;
       if (tabu.time_limit > 0) {
-        const double left = tabu.time_limit - seconds_since(t0);
+        const double left = tabu.time_limit - work_seconds_since(w0);
         const double stages_left = 2.0 * double(failing.size() - i) - (stage == Stage::kFreeAll ? 1 : 0);
         o.time_limit = left / stages_left * (cuts_across(stage) ? kSplitShare : 1.0);
         if (o.time_limit <= 0) break;

@@ -8,6 +8,7 @@
 #include "approx/hausdorff.h"
 #include "approx/sub_mesh.h"
 #include "core/clock.h"
+#include "core/work_clock.h"
 #include "core/error.h"
 #include "unfold/compact_segment.h"
 #include "unfold/tabu.h"
@@ -78,11 +79,11 @@ bool try_flow(const Mesh& mesh, const Topology& topo, FlowKind kind, const Unfol
 // The flows of `auto` on one piece, closest first: the first exact net, else the smallest Hausdorff distance.
 bool best_approximation(const Mesh& mesh, const Topology& topo, const UnfoldPolicyOptions& options, double budget,
                         UnfoldOutcome& best, std::vector<std::string>& notes, long& iterations) {
-  const auto t0 = Clock::now();
+  const double w0 = WorkClock::now();  // budgets are counted work (core/work_clock.h)
   const bool timed = options.approx_time_limit > 0.0;
   bool have_best = false;
   for (FlowKind kind : auto_flow_order()) {
-    const double left = timed ? budget - seconds_since(t0) : 0.0;
+    const double left = timed ? budget - work_seconds_since(w0) : 0.0;
     if (timed && left <= 0.0) break;
     UnfoldOutcome attempt;
     const bool found = try_flow(mesh, topo, kind, options, left, true, attempt);
@@ -135,7 +136,7 @@ UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, c
       failing_faces += static_cast<long>(tabu_net.pieces[k].faces.size());
     }
   const bool timed = options.approx_time_limit > 0.0;
-  const auto t0 = Clock::now();
+  const double w0 = WorkClock::now();
   bool segmented = false;
   int approximated_pieces = 0;
   double worst = -1.0;
@@ -147,7 +148,7 @@ UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, c
                                   : "";
     const SubMesh sub = extract_faces(mesh, tabu_net.pieces[piece].faces);
     const Topology sub_topo = build_topology(sub.mesh.num_vertices(), sub.mesh.faces);
-    const double budget = timed ? (options.approx_time_limit - seconds_since(t0)) / double(failing.size() - k) : 0.0;
+    const double budget = timed ? (options.approx_time_limit - work_seconds_since(w0)) / double(failing.size() - k) : 0.0;
     // Progress names the piece among those to do, so a many-part model shows how far it is.
     UnfoldPolicyOptions piece_options = options;
     if (options.progress && failing.size() > 1)
@@ -162,7 +163,7 @@ UnfoldOutcome approximate_failed_pieces(const Mesh& mesh, const Net& tabu_net, c
                        best_approximation(sub.mesh, sub_topo, piece_options, budget, best, piece_notes, out.iterations);
     for (const std::string& note : piece_notes) notes.push_back(label + note);
     if (!found) {
-      const double left = timed ? (options.approx_time_limit - seconds_since(t0)) / double(failing.size() - k) : 0.0;
+      const double left = timed ? (options.approx_time_limit - work_seconds_since(w0)) / double(failing.size() - k) : 0.0;
       const Net pieces = segment_piece(sub, sub_topo, tabu_net, options, left, failing_faces, label, notes);
       merge_piece_net(out.net, piece, sub, pieces);
       segmented = true;
@@ -219,6 +220,7 @@ const std::vector<std::string>& unfold_methods() {
 
 UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPolicyOptions& options) {
   const auto t0 = Clock::now();
+  const double w0 = WorkClock::now();
   const std::string& method = options.method;
   if (std::find(unfold_methods().begin(), unfold_methods().end(), method) == unfold_methods().end())
     throw UsageError("unknown --method '" + method + "' (auto, tabu, ccf0, ccf1, ccf2, cmcf, iif, enaf, aef)");
@@ -251,7 +253,7 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
     if (!out.overlap_free) {
       TabuOptions fallback = options.tabu;
       if (options.progress) fallback.progress = options.progress;
-      if (fallback.time_limit > 0) fallback.time_limit = options.tabu.time_limit - seconds_since(t0);
+      if (fallback.time_limit > 0) fallback.time_limit = options.tabu.time_limit - work_seconds_since(w0);
       out.flat_faces_cut = free_flat_faces_where_needed(mesh, fallback, options.flat, options.polish_seams, out.net,
                                                          piece_overlaps, out.notes);
       out.overlap_free = out.net.overlaps == 0;
@@ -281,7 +283,7 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
                       std::to_string(out.iterations) + " iterations");
   const Net tabu_net = out.net;
   if (options.exact) {  // segmentation: always buildable; the approximation budget is the segmentation's
-    const auto t_segment = Clock::now();
+    const double w_segment = WorkClock::now();
     if (out.net.positions.empty()) out.net.positions = mesh.positions;
     int failing = 0;
     long failing_faces = 0;
@@ -294,7 +296,7 @@ UnfoldOutcome unfold_mesh(const Mesh& mesh, const Topology& topo, const UnfoldPo
     for (std::size_t k = 0; k < tabu_net.pieces.size(); ++k) {
       if (out.pieces[k].overlap_free) continue;
       const double left = options.approx_time_limit > 0.0
-                              ? (options.approx_time_limit - seconds_since(t_segment)) / double(failing - done++)
+                              ? (options.approx_time_limit - work_seconds_since(w_segment)) / double(failing - done++)
                               : 0.0;
       const std::string label = tabu_net.pieces.size() > 1 ? "piece " + std::to_string(k + 1) + " (" +
                                                                  std::to_string(tabu_net.pieces[k].faces.size()) +

@@ -8,6 +8,7 @@
 #include "approx/hausdorff.h"
 #include "approx/local_edits.h"
 #include "core/clock.h"
+#include "core/work_clock.h"
 #include "unfold/net_check.h"
 #include "unfold/net_overlap_index.h"
 #include "unfold/tabu.h"
@@ -35,7 +36,7 @@ struct State {
 class Simplifier {
  public:
   Simplifier(const Mesh& input, const SimplifyForUnfoldingOptions& options)
-      : input_(input), options_(options), t0_(Clock::now()), diagonal_(bounding_box(input.positions).diagonal()) {}
+      : input_(input), options_(options), t0_(Clock::now()), w0_(WorkClock::now()), diagonal_(bounding_box(input.positions).diagonal()) {}
 
   SimplifyForUnfoldingResult run() {
     result_.faces_before = input_.num_faces();
@@ -106,7 +107,7 @@ class Simplifier {
     tabu.start_parent = std::move(start);
     tabu.max_iterations = max_iterations;
     tabu.stall_min_work = 0;
-    tabu.time_limit = options_.time_limit > 0.0 ? std::max(1e-3, options_.time_limit - seconds_since(t0_)) : 0.0;
+    tabu.time_limit = options_.time_limit > 0.0 ? std::max(1e-3, options_.time_limit - work_seconds_since(w0_)) : 0.0;
     TabuResult r = tabu_unfold(state.mesh, topo, tabu);
     result_.iterations += r.iterations;
     state.overlaps = r.overlaps;
@@ -122,7 +123,7 @@ class Simplifier {
     return std::max(100L, std::lround(per_face * mesh.num_faces()));
   }
 
-  bool out_of_time() const { return options_.time_limit > 0.0 && seconds_since(t0_) >= options_.time_limit; }
+  bool out_of_time() const { return options_.time_limit > 0.0 && work_seconds_since(w0_) >= options_.time_limit; }
 
   void stopped_by_clock(const std::string& where) {
     result_.clock_stopped = true;
@@ -172,6 +173,7 @@ class Simplifier {
   const Mesh& input_;
   const SimplifyForUnfoldingOptions& options_;
   const Clock::time_point t0_;
+  const double w0_;  // the budget is counted work (core/work_clock.h)
   const double diagonal_;
   SimplifyForUnfoldingResult result_;
 };

@@ -50,7 +50,7 @@ struct SimplifyForUnfoldingResult {
   int overlaps = 0;            ///< overlaps left in `net` (0 when found)
   long iterations = 0;         ///< Tabu iterations in all
   double seconds = 0.0;
-  /// The wall-clock safety net (options.time_limit) ended a Tabu run or the rounds: not reproducible.
+  /// The safety net (options.time_limit, counted work: core/work_clock.h) ended a Tabu run or the rounds.
   bool clock_stopped = false;
   std::string note;            ///< why it stopped without a net, or that the clock stopped it, for the summary
   /// The shape unfolded: the input's surviving faces (face_id, face_polygon, face_material and corner UVs kept: a

@@ -404,7 +404,7 @@ Run run_once(const Job& job, DecimationSource& shared, const RoundRequest& reque
   const Topology topo = build_topology(run.mesh.num_vertices(), run.mesh.faces);
   run.result = unfold_mesh(run.mesh, topo, job.options);
   if (job.args.unfold.simplify_to_unfold) {
-    // Its budgets are iterations (reproducible); --approx-time-limit is only its wall-clock safety net.
+    // Its budgets are iterations; --approx-time-limit (counted work) is only its safety net.
     SimplifyForUnfoldingOptions simplify;
     simplify.seed = job.args.unfold.seed;
     simplify.time_limit = job.args.unfold.approx_time_limit;

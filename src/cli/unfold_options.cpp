@@ -14,13 +14,14 @@ void add_unfold_options(CLI::App* cmd, UnfoldCliOptions& o) {
   cmd->add_flag("--exact", o.exact, "Never approximate the model: when Tabu fails, cut the net into pieces");
   cmd->add_option("--seed", o.seed, "Random seed: same input, options and seed give the same net")
       ->capture_default_str();
-  cmd->add_option("--time-limit", o.time_limit, "Seconds of Tabu on the model before giving up (0 = no limit)")
+  cmd->add_option("--time-limit", o.time_limit, "Seconds of Tabu on the model before giving up, counted as work, not on the wall clock, so any "
+                  "machine gives the same output (0 = no limit)")
       ->capture_default_str();
   cmd->add_option("--max-iterations", o.max_iterations,
-                  "Tabu iterations before giving up (0 = no limit); runs stopped by this are byte-reproducible")
+                  "Tabu iterations before giving up (0 = no limit)")
       ->capture_default_str();
   cmd->add_option("--approx-time-limit", o.approx_time_limit,
-                  "Seconds for the approximation routes together (0 = no limit)")
+                  "Seconds of Tabu work for the approximation routes together, counted as --time-limit (0 = no limit)")
       ->capture_default_str();
   cmd->add_option("--step-iterations", o.step_max_iterations,
                   "Tabu iterations per step of the way back through a flow (0 = no limit)")

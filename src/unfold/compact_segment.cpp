@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <deque>
 
-#include "core/clock.h"
+#include "core/work_clock.h"
 #include "unfold/face_set_unfold.h"
 #include "unfold/piece_merge.h"
 #include "unfold/segment.h"
@@ -34,8 +34,8 @@ std::vector<NetPiece> greedy_pieces(const Mesh& mesh, const Topology& topo, cons
 
 CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, const Net& net,
                                      const CompactSegmentOptions& options) {
-  const auto t0 = Clock::now();
-  auto seconds_left = [&] { return options.time_limit - seconds_since(t0); };
+  const double w0 = WorkClock::now();  // the budget is counted work (core/work_clock.h)
+  auto seconds_left = [&] { return options.time_limit - work_seconds_since(w0); };
   const bool timed = options.time_limit > 0.0;
   CompactSegmentResult result;
   Net& out = result.net;

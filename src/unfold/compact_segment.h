@@ -56,7 +56,8 @@ struct CompactSegmentResult {
 
 /// Cuts `net` (a net of `mesh` with overlaps; topo = build_topology(mesh)) into overlap-free pieces as described
 /// above. The result has the shape segment_net gives: every face in one piece, parents first, overlaps 0,
-/// method "segmentation", same scale and positions. Deterministic for a seed when it finishes within time_limit.
+/// method "segmentation", same scale and positions. Deterministic for a seed (time_limit is counted work:
+/// core/work_clock.h).
 CompactSegmentResult segment_compact(const Mesh& mesh, const Topology& topo, const Net& net,
                                      const CompactSegmentOptions& options = {});
 

@@ -4,7 +4,7 @@
 #include <map>
 #include <set>
 
-#include "core/clock.h"
+#include "core/work_clock.h"
 #include "unfold/face_set_unfold.h"
 
 namespace flowfold {
@@ -69,8 +69,8 @@ void join_trees(const Net& net, const std::array<int, 2>& hinge, std::vector<int
 }  // namespace
 
 PieceMergeResult merge_pieces(const Mesh& mesh, const Topology& topo, Net& net, const PieceMergeOptions& options) {
-  const auto t0 = Clock::now();
-  auto seconds_left = [&] { return options.time_limit - seconds_since(t0); };
+  const double w0 = WorkClock::now();  // the budget is counted work (core/work_clock.h)
+  auto seconds_left = [&] { return options.time_limit - work_seconds_since(w0); };
   PieceMergeResult result;
   std::vector<long> serial(net.pieces.size());  // a piece's identity: a merged piece is a new one
   for (std::size_t k = 0; k < serial.size(); ++k) serial[k] = static_cast<long>(k);

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/clock.h"
+#include "core/work_clock.h"
 #include "core/random.h"
 #include "unfold/initial_tree.h"
 #include "unfold/multilevel_start.h"
@@ -93,9 +94,20 @@ class Solver {
   // 255 an iteration, 5 500: about 14 µs an iteration and 0.65 µs a face placed.
   static constexpr long kWorkPerIteration = 20;
   long stall_work(long iterations) const { return faces_placed_ + kWorkPerIteration * iterations; }
+  // Seconds of WorkClock per unit of stall_work: the 0.65 µs a face placed took on the reference machine.
+  static constexpr double kSecondsPerWork = 0.65e-6;
+  // Charges the work done since the last charge to the WorkClock; returns the search's seconds so far.
+  double charge_work(long iterations) {
+    const long work = stall_work(iterations);
+    WorkClock::charge(kSecondsPerWork * static_cast<double>(work - charged_work_));
+    charged_work_ = work;
+    return work_seconds_since(work_start_);
+  }
 
   TabuResult run() {
     start_ = Clock::now();
+    work_start_ = WorkClock::now();
+    charged_work_ = stall_work(0);  // work before run() (none): counted from here
     TabuResult result;
     if (!opt_.start_parent.empty()) {
       if (static_cast<int>(opt_.start_parent.size()) != mesh_.num_faces())
@@ -115,16 +127,17 @@ class Solver {
     long work_at_gain = 0;              // stall_work() then
     while (index_->total() > 0) {
       if (opt_.max_iterations > 0 && iterations >= opt_.max_iterations) break;
-      const auto now = Clock::now();
-      if (opt_.time_limit > 0 && seconds_since_start(now) >= opt_.time_limit) break;
+      const double spent = charge_work(iterations);
+      if (opt_.time_limit > 0 && spent >= opt_.time_limit) break;
       if (opt_.stall_factor > 0 && iterations - last_gain >= opt_.stall_factor * overlapping_piece_faces_ &&
           stall_work(iterations) - work_at_gain >= opt_.stall_min_work) {
         result.stalled = true;
         break;
       }
+      const auto now = opt_.progress ? Clock::now() : next_report;
       if (opt_.progress && now >= next_report) {
         next_report = now + std::chrono::milliseconds(250);
-        const double frac = opt_.time_limit > 0 ? seconds_since_start(now) / opt_.time_limit
+        const double frac = opt_.time_limit > 0 ? spent / opt_.time_limit
                             : opt_.max_iterations > 0 ? static_cast<double>(iterations) / opt_.max_iterations
                                                       : -1.0;
         opt_.progress("tabu", frac, "overlaps " + std::to_string(index_->total()));
@@ -156,6 +169,7 @@ class Solver {
         since_best = 0;
       }
     }
+    charge_work(iterations);
     result.longest_stall = std::max(result.longest_stall, iterations - last_gain);  // the last stretch too
     save_if_best();
     // Placed afresh for the pieces and parents, then given the saved corners back (bit for bit what was counted).
@@ -653,6 +667,8 @@ class Solver {
   Clock::time_point start_;
   int best_total_ = INT_MAX;
   long faces_placed_ = 0;
+  long charged_work_ = 0;     // stall_work() last charged to the WorkClock
+  double work_start_ = 0.0;   // WorkClock::now() when run() began
   long worsening_moves_ = 0, worsening_added_ = 0;
   int worst_move_ = 0;
   std::vector<int> best_parent_;        // the best tree seen (fewest overlaps) ...

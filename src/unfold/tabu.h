@@ -3,10 +3,9 @@
 // re-attach a face (with what hangs off it) to another dual neighbour, with a tabu list against undoing
 // recent moves and a reroot at a random face every iteration. Every connected component is its own piece.
 //
-// Reproducibility: same mesh + options → same result whenever the run stops by success or by
-// max_iterations. The clock is only read to stop, so a run cut off by time_limit is the same as the
-// max_iterations run with the iteration count it reached (which depends on the machine). The multilevel
-// start's coarse run follows the same rule (it stops by success, its max_iterations or its share of the time).
+// Reproducibility: same mesh + options → same result, however the run stops: time_limit is spent on the
+// WorkClock (core/work_clock.h: seconds of counted work, not of the wall), so a run cut off by it stops at the
+// same iteration on any machine under any load. The multilevel start's coarse run follows the same rule.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -26,7 +25,7 @@ enum class StartTree { kSteepestEdge, kBreadthFirst, kGreedy };
 
 struct TabuOptions {
   std::uint64_t seed = 1;
-  double time_limit = 60.0;      ///< seconds of wall clock; <= 0: no limit
+  double time_limit = 60.0;      ///< seconds of WorkClock (counted work, about a second on the wall); <= 0: none
   long max_iterations = 0;       ///< 0: no limit
   StartTree start = StartTree::kSteepestEdge;
   GreedyOrder greedy_order = GreedyOrder::kAcross;  ///< with kGreedy
