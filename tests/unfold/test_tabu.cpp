@@ -1,5 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <chrono>
+#include <thread>
+
+#include "core/work_clock.h"
 #include "mesh/generators.h"
 #include "mesh/generators_more.h"
 #include "mesh/load.h"
@@ -392,4 +396,32 @@ TEST_CASE("first_pass_delta from side_limit_delta up: the same moves as one sear
       if (delta == opt.side_limit_delta) CHECK(two.faces_placed != one.faces_placed);
     }
   }
+}
+
+TEST_CASE("a run cut off by its time limit stops at the same iteration however slow the wall clock runs") {
+  // time_limit is counted work (core/work_clock.h): a run slowed down (here by a progress callback that
+  // sleeps) stops where the fast one does, and gives the same net.
+  const Mesh mesh = make_saddle_fan(40, 1.0);  // never overlap-free: only the limit stops it
+  const Topology topo = build_topology(mesh.num_vertices(), mesh.faces);
+  auto run = [&](bool slowed) {
+    TabuOptions opt = fast_tabu_options();
+    opt.seed = 3;
+    opt.stall_factor = 0;  // no stall rule: the time limit ends the run
+    opt.max_iterations = 0;
+    opt.time_limit = 0.02;  // about 1 500 iterations of this fan
+    if (slowed) opt.progress = [](const std::string&, double, const std::string&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(60));
+    };
+    const double before = WorkClock::now();
+    const TabuResult r = tabu_unfold(mesh, topo, opt);
+    CHECK(work_seconds_since(before) >= opt.time_limit);
+    return r;
+  };
+  const TabuResult fast = run(false);
+  const TabuResult slow = run(true);
+  CHECK(slow.seconds > 0.05);  // slept at least once: a wall-clock limit of 0.02 s would have stopped it there
+  CHECK(fast.iterations > 100);
+  CHECK(slow.iterations == fast.iterations);
+  CHECK(slow.net.parent == fast.net.parent);
+  CHECK(slow.overlaps == fast.overlaps);
 }
