@@ -512,6 +512,14 @@ int edges_printed_under(const Mesh& mesh, double scale, double mm) {
   return n;
 }
 
+// The scale `r` is printed at: fitted to the page (`enlargeable`) and short of --min-edge, it is printed
+// larger after (enlarge_to_min_edge).
+double printed_scale(const Run& r, double min_edge, bool enlargeable) {
+  const double printed = printed_edge(r);
+  if (!enlargeable || !(printed > 0) || printed >= min_edge) return r.sheets.scale;
+  return r.sheets.scale * std::min(kMaxEnlarge, min_edge / printed);
+}
+
 // `enlargeable`: fitted to the page, where a net that fits at a smaller scale is printed larger after
 // (enlarge_to_min_edge), so its edges count as long enough when kMaxEnlarge times them are.
 bool better_round(const Run& candidate, const Run& run, const Mesh& source, double min_edge, bool enlargeable) {
@@ -521,7 +529,7 @@ bool better_round(const Run& candidate, const Run& run, const Mesh& source, doub
     return false;
   const double now = relative_hausdorff(source.positions, source.faces, run.mesh.positions, run.mesh.faces);
   const double then = relative_hausdorff(source.positions, source.faces, candidate.mesh.positions, candidate.mesh.faces);
-  const double diagonal_mm = bounding_box(source.positions).diagonal() * candidate.sheets.scale;
+  const double diagonal_mm = bounding_box(source.positions).diagonal() * printed_scale(candidate, min_edge, enlargeable);
   return then <= kCloser * now + kCloseAbove || then * diagonal_mm <= kHandAccuracy;
 }
 
