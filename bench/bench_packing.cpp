@@ -7,6 +7,7 @@
 // the layout's seconds (median of R runs, default 3); "whole-page" is the default without smaller parts
 // (LayoutOptions::smaller_parts off), "no-last-page" the default without the last page's parts cut smaller
 // (LayoutOptions::split_last_page off), "bottom-up" the default on the previous split rule's whole-page parts.
+// `--packers default,nest` lays out with those packers only (quicker measurements while working).
 // `--decimated` writes the decimated model, so that
 // other tools (bench/blender_paper_model.py) can lay out the very same faces. `--pdf DIR` writes the default
 // packer's layouts, with the compact and the bottom-up split, as DIR/HEIGHTmm-default.pdf, -bottom-up.pdf.
@@ -89,7 +90,7 @@ double split_outline_ratio(const Mesh& mesh, const Net& net, const Sheets& sheet
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string model, decimated_out, pdf_dir;
+  std::string model, decimated_out, pdf_dir, only;
   int faces = 0, runs = 3;
   double tabu_s = 10;
   std::vector<double> heights = {100, 200, 400};
@@ -99,6 +100,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--tabu") && i + 1 < argc) tabu_s = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--decimated") && i + 1 < argc) decimated_out = argv[++i];
     else if (!std::strcmp(argv[i], "--pdf") && i + 1 < argc) pdf_dir = argv[++i];
+    else if (!std::strcmp(argv[i], "--packers") && i + 1 < argc) only = "," + std::string(argv[++i]) + ",";
     else if (!std::strcmp(argv[i], "--heights") && i + 1 < argc) {
       heights.clear();
       std::stringstream list(argv[++i]);
@@ -106,7 +108,8 @@ int main(int argc, char** argv) {
     } else model = argv[i];
   }
   if (model.empty()) {
-    std::fprintf(stderr, "usage: bench_packing MODEL [--faces N] [--heights 100,200,400] [--runs R] [--tabu S]\n");
+    std::fprintf(stderr, "usage: bench_packing MODEL [--faces N] [--heights 100,200,400] [--runs R] [--tabu S] "
+                         "[--decimated OUT.obj] [--pdf DIR] [--packers A,B]\n");
     return 2;
   }
   try {
@@ -143,6 +146,7 @@ int main(int argc, char** argv) {
     for (const double height : heights) {
       std::printf("  height %4.0f mm:", height);
       for (const auto& [packing, split, name] : packers) {
+        if (!only.empty() && only.find("," + std::string(name) + ",") == std::string::npos) continue;
         LayoutOptions o;
         o.size_mode = SizeMode::Height;
         o.size = height;

@@ -12,7 +12,12 @@ namespace flowfold {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kClosedAfter = 8;  // a page that found no spot for this many shapes in a row takes no more
+// A page that found no spot for this many shapes in a row takes no more (the plain pass: with hundreds of
+// pages, scanning every one for every shape made a 600-piece layout take minutes). kNeverClosed: every page
+// stays open to every shape, so small shapes that come late still go into the holes of the first pages
+// (the search's passes that keep pages open).
+constexpr int kClosedAfter = 8;
+constexpr int kNeverClosed = INT32_MAX;
 
 struct Span {
   int a, b;  // cells [a, b) of one row
@@ -283,12 +288,20 @@ struct Bin {
   }
 };
 
-/// One greedy pass: the shapes in `order`, each on the first page where it fits, in the turn that reaches
-/// least far down it; turns k · step of the rasters (step 2 over 16 rasters: the 8 eighth turns). A pass
-/// that would open more than `max_bins` pages stops there and returns nullopt (it cannot win).
-std::optional<NestResult> nest_in_order(const std::vector<std::vector<Raster>>& rasters, const std::vector<int>& order,
-                                        int step, const Bin& empty_first, const Bin& empty_other,
-                                        int max_bins = INT32_MAX) {
+/// How one greedy pass goes: the shapes' order, every `step`-th raster of each (step 2 over 16 rasters:
+/// the 8 eighth turns), and after how many shapes refused in a row a page is closed.
+struct Pass {
+  std::vector<int> order;
+  int step = 1;
+  int close_after = kClosedAfter;
+};
+
+/// One greedy pass: the shapes in `pass.order`, each on the first page where it fits, in the turn that
+/// reaches least far down it. A pass that would open more than `max_bins` pages stops there and returns
+/// nullopt (it cannot win).
+std::optional<NestResult> nest_in_order(const std::vector<std::vector<Raster>>& rasters, const Pass& pass,
+                                        const Bin& empty_first, const Bin& empty_other, int max_bins = INT32_MAX) {
+  const int step = pass.step;
   const Rect& first = empty_first.area;
   const double cell = empty_first.cell;
   NestResult result;
@@ -297,7 +310,7 @@ std::optional<NestResult> nest_in_order(const std::vector<std::vector<Raster>>& 
   bins.reserve(rasters.size() + 1);  // no copies of whole pages as it grows
   bins.push_back(empty_first);
   auto fits_empty = [&](const Raster& r) { return r.w <= empty_other.W && r.h <= empty_other.H; };
-  for (const int i : order) {
+  for (const int i : pass.order) {
     NestPlacement& out = result.placements[i];
     const std::vector<Raster>& turns = rasters[i];
     if (turns[0].cells == 0) {  // nothing to draw: anywhere on page 0
@@ -320,9 +333,8 @@ std::optional<NestResult> nest_in_order(const std::vector<std::vector<Raster>>& 
       Bin& bin = bins[b];
       // Quick refusals: a page with less free area, or no free run as long as the shape's widest row in
       // its narrowest turn, or no free square as large as the shape's solid one, or a page that refused the
-      // last kClosedAfter shapes (it is full: with hundreds of pages, scanning every one for every shape made
-      // a 600-piece layout take minutes).
-      if (bin.rejected_in_a_row >= kClosedAfter || bin.free_cells < turns[0].cells) continue;
+      // last `close_after` shapes (it is taken as full).
+      if (bin.rejected_in_a_row >= pass.close_after || bin.free_cells < turns[0].cells) continue;
       if (bin.longest_free_run() < narrowest || bin.free_square < smallest_square) continue;
       std::optional<std::pair<int, int>> best;
       // The turn that reaches least far down the page, then the leftmost (a triangle turned into the
@@ -411,7 +423,7 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, 
     return order;
   };
   const std::vector<int> by_ink = sorted_by([&](int i) { return double(rasters[i][0].cells); });
-  std::optional<NestResult> plain = nest_in_order(rasters, by_ink, step, empty_first, empty_other, opt.max_bins);
+  std::optional<NestResult> plain = nest_in_order(rasters, Pass{by_ink, step}, empty_first, empty_other, opt.max_bins);
   if (!plain) {
     NestResult over;
     over.over_budget = true;
@@ -419,25 +431,30 @@ NestResult nest_shapes(const std::vector<NestShape>& shapes, const Rect& first, 
   }
   NestResult best = std::move(*plain);
   if (!opt.search || best.bins <= 1 || best.bins > opt.search_pages) return best;
-  // The search: twice the turns, other orders (the box's area, the longest side), then the last page's
-  // shapes first, a few rounds from the best of those; the fewest pages win, the first on a tie.
-  std::vector<int> best_order = by_ink;
-  int best_step = step;
-  // The first three only count when they win: a pass stops as soon as it needs as many pages as the best.
-  auto attempt = [&](const std::vector<int>& order, int s) {
-    if (auto r = nest_in_order(rasters, order, s, empty_first, empty_other, best.bins - 1))
-      best = std::move(*r), best_order = order, best_step = s;
+  // The search: twice the turns, other orders (the box's area, the longest side), the plain order with every
+  // page kept open to every shape, then the last page's shapes first, a few rounds from the best of those;
+  // the fewest pages win, the first on a tie.
+  const std::vector<int> by_box = sorted_by([&](int i) { return double(rasters[i][0].w) * rasters[i][0].h; });
+  const std::vector<int> by_side = sorted_by([&](int i) { return double(std::max(rasters[i][0].w, rasters[i][0].h)); });
+  Pass best_pass{by_ink, step};
+  // These only count when they win: a pass stops as soon as it needs as many pages as the best.
+  auto attempt = [&](const Pass& pass) {
+    if (auto r = nest_in_order(rasters, pass, empty_first, empty_other, best.bins - 1))
+      best = std::move(*r), best_pass = pass;
   };
-  attempt(by_ink, 1);
-  attempt(sorted_by([&](int i) { return double(rasters[i][0].w) * rasters[i][0].h; }), step);
-  attempt(sorted_by([&](int i) { return double(std::max(rasters[i][0].w, rasters[i][0].h)); }), step);
+  attempt(Pass{by_ink, 1});
+  attempt(Pass{by_box, step});
+  attempt(Pass{by_side, step});
+  // The plain pass's order with every page open (the same with the other orders or 16 turns open too
+  // moved pages either way on the benchmark's layouts: the tardis at 200 mm 41 -> 45).
+  attempt(Pass{by_ink, step, kNeverClosed});
   // The rounds each start from the whole of the round before.
-  std::vector<int> order = best_order;
+  Pass pass = best_pass;
   NestResult current = best;
   for (int round = 0; round < opt.last_page_rounds; ++round) {
-    order = last_page_first(order, current);
+    pass.order = last_page_first(pass.order, current);
     // Over the budget, the rounds after it have no order to start from.
-    std::optional<NestResult> next = nest_in_order(rasters, order, best_step, empty_first, empty_other, opt.max_bins);
+    std::optional<NestResult> next = nest_in_order(rasters, pass, empty_first, empty_other, opt.max_bins);
     if (!next) break;
     current = std::move(*next);
     if (current.bins < best.bins) best = current;

@@ -22,9 +22,11 @@ struct NestOptions {
   double gap = 3;      ///< mm kept clear between the ink of two shapes (not from the area's border)
   double cell = 0.5;   ///< raster cell, mm: the ink is grown to whole cells, so gaps come out up to 2 cells wider
   int rotations = 8;   ///< turns tried: k · 360° / rotations, k = 0 .. rotations-1 (at least 1)
-  /// Also nest in twice the turns, in two more orders (box area, longest side) and `last_page_rounds` times
-  /// with the last page's shapes first, keeping the fewest pages (the plain pass on a tie): 7 passes, when
-  /// the plain pass takes 2 to `search_pages` pages.
+  /// Also nest in twice the turns, in two more orders (box area, longest side), in the plain order with no
+  /// page closed (the plain pass closes a page that refused 8 shapes in a row, for speed on many pages, and
+  /// so keeps late small shapes out of the first pages' holes) and `last_page_rounds` times with the last
+  /// page's shapes first, keeping the fewest pages (the plain pass on a tie): 8 passes, when the plain pass
+  /// takes 2 to `search_pages` pages.
   bool search = false;
   int last_page_rounds = 3;
   int search_pages = 30;

@@ -251,6 +251,27 @@ TEST_CASE("nesting's search: never more pages than the plain pass, fewer on some
   CHECK(fewer >= 1);
 }
 
+TEST_CASE("nesting's search keeps pages open: small shapes that come late fill the holes of the first pages") {
+  // One 170 mm square and sixteen of 150 mm, each alone on an A4 page (190 × 257 mm), leave a band of one
+  // row of three 60 mm squares below each (the search's plain pass closes a page after it refused 8 shapes
+  // in a row, here every page but the last eight, so late small squares open new pages there). 51 small
+  // squares fit the bands exactly: 17 pages, which a pass with every page kept open reaches.
+  const Rect area{10, 10, 200, 267};
+  std::vector<NestShape> shapes;
+  auto square = [&](double side) { shapes.push_back(NestShape{{rect(0, 0, side, side)}}); };
+  square(170);
+  for (int i = 0; i < 16; ++i) square(150);
+  for (int i = 0; i < 51; ++i) square(60);
+  NestOptions opt{3, 0.5, 8};
+  opt.search = true;
+  const NestResult r = nest_shapes(shapes, area, area, opt);
+  check_nesting(shapes, r, area, area, opt.gap);
+  CHECK(r.bins == 17);
+  std::vector<int> small_on_page(r.bins, 0);
+  for (size_t i = 17; i < shapes.size(); ++i) ++small_on_page[r.placements[i].bin];
+  for (const int k : small_on_page) CHECK(k == 3);
+}
+
 TEST_CASE("nesting without a gap: shapes touch at most, never overlap") {
   // Twenty 30 × 20 mm rectangles and as many right triangles on 100 × 100 mm pages, gap 0.
   std::vector<NestShape> shapes;
