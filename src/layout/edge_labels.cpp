@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <span>
 
 #include "layout/geometry2d.h"
@@ -113,6 +114,7 @@ constexpr double kCrowdedGaps[] = {0.25, 0.6, 1.2, 2.0, 3.0, 4.5};
 struct OutsideSpot {
   bool across;
   double gap, turn, t;
+  bool leader_over_tabs = false;  // its leader may cross the piece's tabs (never a face or an id)
 };
 
 /// Every spot outside the cut in the order tried: along the edge before across, near before far; turned
@@ -137,6 +139,12 @@ const std::vector<OutsideSpot>& outside_spots() {
   }();
   return spots;
 }
+
+/// Farther out, for an id with no spot near its edge clear of every line: 10 to 16 mm off (the free paper
+/// past the neighbouring tabs of a notch or of a fan of slivers), turned every 5° up to 80° either way.
+constexpr double kFarGaps[] = {10, 13, 16};
+constexpr int kFarTurns = 16;
+constexpr double kFarTurnStep = std::numbers::pi / 36;
 
 /// What an id inside the piece keeps clear of, besides the other ids.
 enum class Clearance {
@@ -176,7 +184,7 @@ class PieceIds {
     for (const FoldLine& f : draft.folds) lines_.add(line_ink(f.line, 0.15));
   }
 
-  /// Places the piece's name and ids; returns how many ids had no room clear of lines at the floor.
+  /// Places the piece's name and ids; returns how many are printed over lines (no room clear of them).
   int place_all() {
     place_name();
     std::vector<IdSlot> no_tab, rest, crowded;
@@ -188,8 +196,9 @@ class PieceIds {
       if (const auto fit = in_piece(slot, Clearance::Lines, kInsideGaps)) place_inside(*fit);
       else if (outside(slot, false)) ++ctx_.sheets.ids_outside;
       else crowded.push_back(slot);
-    for (const IdSlot& slot : crowded) over_lines(slot);
-    return static_cast<int>(crowded.size());
+    int over = 0;
+    for (const IdSlot& slot : crowded) over += over_lines(slot);
+    return over;
   }
 
  private:
@@ -367,9 +376,7 @@ class PieceIds {
   bool outside(const IdSlot& slot, bool over_tabs) {
     const SideLine e = side_line(slot);
     if (!(e.len > 0)) return false;
-    const auto& tab = ctx_.tabs[slot.glued][slot.side];
-    const std::string text = edge_id_text(slot.glued + 1);
-    const OutsideId id{e, tab ? tab->height : 0.0, text, estimate_text_width(text, ctx_.floor_h)};
+    const OutsideId id = outside_id(slot, e);
     for (const OutsideSpot& spot : outside_spots())
       if (place_outside(id, spot, over_tabs)) return true;
     return false;
@@ -388,20 +395,36 @@ class PieceIds {
     double w;
   };
 
+  OutsideId outside_id(const IdSlot& slot, const SideLine& e) const {
+    const auto& tab = ctx_.tabs[slot.glued][slot.side];
+    const std::string text = edge_id_text(slot.glued + 1);
+    return {e, tab ? tab->height : 0.0, text, estimate_text_width(text, ctx_.floor_h)};
+  }
+
+  /// Where the leader to `spot` starts (the cut, or the tab's height) and the direction it goes out.
+  static std::pair<Vec2, Vec2> leader_start(const OutsideId& id, const OutsideSpot& spot) {
+    const SideLine& e = id.e;
+    return {e.at(spot.t) + e.outward() * id.start, e.outward() * std::cos(spot.turn) + e.u * std::sin(spot.turn)};
+  }
+
+  /// The leader to `spot` keeps off the piece's ink (and its tabs unless it may cross them).
+  bool leader_free(const OutsideId& id, const OutsideSpot& spot, bool over_tabs) const {
+    const auto [from, n_off] = leader_start(id, spot);
+    const Vec2 p = from + n_off * 0.05, q = from + n_off * (spot.gap - 0.25), side = Vec2(-n_off.y(), n_off.x()) * 0.1;
+    return ink_free({p - side, p + side, q + side, q - side}, over_tabs || spot.leader_over_tabs);
+  }
+
   /// The id at `spot` if it and its leader keep 0.25 mm off the piece's ink.
   bool place_outside(const OutsideId& id, const OutsideSpot& spot, bool over_tabs) {
-    const SideLine& e = id.e;
     const double w = id.w;
-    const Vec2 from = e.at(spot.t) + e.outward() * id.start;
-    const Vec2 n_off = e.outward() * std::cos(spot.turn) + e.u * std::sin(spot.turn), u_off(-n_off.y(), n_off.x());
+    const auto [from, n_off] = leader_start(id, spot);
+    const Vec2 u_off(-n_off.y(), n_off.x());
     const Box box = id_box(from, -u_off, n_off, spot.gap, spot.across, w, ctx_.floor_h);
     const std::vector<Vec2> room = polygon(grown(box, 0.25));
     if (!ink_free(room, over_tabs)) return false;
-    const Vec2 foot = from + n_off * spot.gap;
     if (spot.gap > 0.5) {
-      const Vec2 p = from + n_off * 0.05, q = foot - n_off * 0.25, side = u_off * 0.1;
-      if (!ink_free({p - side, p + side, q + side, q - side}, over_tabs)) return false;
-      draft_.leaders.push_back({from, foot});
+      if (!leader_free(id, spot, over_tabs)) return false;
+      draft_.leaders.push_back({from, from + n_off * spot.gap});
     }
     tabs_.add(room);
     labels_.add(polygon(box));  // off the piece, as the tabs' ids
@@ -410,20 +433,43 @@ class PieceIds {
     return true;
   }
 
-  /// No room at the floor clear of lines: at the floor over them (a number over a line still reads; a smaller
-  /// one does not), clear of cuts and then of the other ids where it can be, else on the middle of its edge.
-  void over_lines(const IdSlot& slot) {
+  /// Far out (kFarGaps), clear of the piece, its tabs and every id, the leader allowed across the piece's
+  /// tabs: nearest first, a direction whose leader meets a face or an id given up for the longer ones too.
+  bool far_out(const IdSlot& slot) {
+    const SideLine e = side_line(slot);
+    if (!(e.len > 0)) return false;
+    const OutsideId id = outside_id(slot, e);
+    constexpr size_t kTs = std::size(kAlong);
+    std::vector<char> blocked(kTs * (2 * kFarTurns + 1), 0);
+    for (double gap : kFarGaps)
+      for (int step = 0; step <= 2 * kFarTurns; ++step) {
+        const double turn = (step % 2 ? 1 : -1) * ((step + 1) / 2) * kFarTurnStep;  // 0, +5°, -5°, +10°, ...
+        for (size_t i = 0; i < kTs; ++i) {
+          char& dead = blocked[step * kTs + i];
+          if (dead || (dead = !leader_free(id, {false, gap, turn, kAlong[i], true}, false))) continue;
+          for (bool across : {false, true})
+            if (place_outside(id, {across, gap, turn, kAlong[i], true}, false)) return true;
+        }
+      }
+    return false;
+  }
+
+  /// No room at the floor clear of lines: at the floor over folds (a number over a line still reads; a smaller
+  /// one does not), else far out with a long leader, else over cuts, clear of the other ids where it can be,
+  /// else on the middle of its edge. Returns whether it is printed over lines (far out it is not).
+  bool over_lines(const IdSlot& slot) {
     if (const auto fit = in_piece(slot, Clearance::Cuts, kCrowdedGaps)) {
       ++ctx_.crowded.over_folds;
-      return add(*fit);
+      return add(*fit), true;
     }
+    if (far_out(slot)) return ++ctx_.sheets.ids_outside, false;
     if (const auto fit = in_piece(slot, Clearance::None, kCrowdedGaps)) {
       ++ctx_.crowded.over_cuts;
-      return add(*fit);
+      return add(*fit), true;
     }
     if (outside(slot, true)) {
       ++ctx_.crowded.over_cuts;
-      return;
+      return true;
     }
     ++ctx_.crowded.over_ids;
     const EdgeSide m = longest_member(slot);
@@ -434,6 +480,7 @@ class PieceIds {
     const Vec2 bottom = 0.5 * (a + b) + n_in * (0.25 * ctx_.floor_h + 0.15);
     draft_.labels.push_back({text, bottom + n_in * (ctx_.floor_h / 2), u, ctx_.floor_h, w * 1.05, LabelKind::EdgeId});
     labels_.add(polygon(text_box(bottom, u, n_in, w, ctx_.floor_h)));
+    return true;
   }
 
   const IdContext& ctx_;
