@@ -456,7 +456,7 @@ class PieceIds {
 
   /// No room at the floor clear of lines: at the floor over folds (a number over a line still reads; a smaller
   /// one does not), else far out with a long leader, else over cuts, clear of the other ids where it can be,
-  /// else on the middle of its edge. Returns whether it is printed over lines (far out it is not).
+  /// else it waits in `unplaced_` (settle_unplaced). Returns whether it is printed over lines now.
   bool over_lines(const IdSlot& slot) {
     if (const auto fit = in_piece(slot, Clearance::Cuts, kCrowdedGaps)) {
       ++ctx_.crowded.over_folds;
@@ -471,6 +471,28 @@ class PieceIds {
       ++ctx_.crowded.over_cuts;
       return true;
     }
+    unplaced_.push_back(slot);
+    return false;
+  }
+
+ public:
+  /// The ids that found no room clear of other ids, waiting for their partners' to be known.
+  const std::vector<IdSlot>& unplaced() const { return unplaced_; }
+
+  /// Each id with no room clear of other ids is left off where its partner's side shows it clear of them
+  /// (`unplaced[2 × glued + side]`: that side found none either), its edge number added to `one_sided`; else
+  /// printed over the other ids. Returns how many are.
+  int settle_unplaced(const std::vector<char>& unplaced, std::vector<OneSidedId>& one_sided) {
+    int over = 0;
+    for (const IdSlot& slot : unplaced_)
+      if (!unplaced[2 * slot.glued + 1 - slot.side]) one_sided.push_back({slot.glued + 1, index_});
+      else print_over_ids(slot), ++over;
+    return over;
+  }
+
+ private:
+  /// On the middle of its edge, whatever is there.
+  void print_over_ids(const IdSlot& slot) {
     ++ctx_.crowded.over_ids;
     const EdgeSide m = longest_member(slot);
     const Vec2 a = corner(m.face, m.k), b = corner(m.face, m.k + 1);
@@ -480,7 +502,6 @@ class PieceIds {
     const Vec2 bottom = 0.5 * (a + b) + n_in * (0.25 * ctx_.floor_h + 0.15);
     draft_.labels.push_back({text, bottom + n_in * (ctx_.floor_h / 2), u, ctx_.floor_h, w * 1.05, LabelKind::EdgeId});
     labels_.add(polygon(text_box(bottom, u, n_in, w, ctx_.floor_h)));
-    return true;
   }
 
   const IdContext& ctx_;
@@ -490,6 +511,7 @@ class PieceIds {
   const PolygonGrid& faces_;
   PolygonGrid& tabs_;
   PolygonGrid lines_, cut_lines_, labels_;
+  std::vector<IdSlot> unplaced_;
 };
 
 /// The warning for ids printed over lines: how many, at what size, over what, on which pieces (the first 12).
@@ -506,6 +528,17 @@ std::string crowded_warning(const std::vector<int>& per_piece, const CrowdedIds&
          std::to_string(kinds.over_ids) + " over other ids), on piece(s) " + names + "; a larger size gives them room";
 }
 
+/// The warning for ids printed on one side of their edge only.
+std::string one_sided_warning(const std::vector<OneSidedId>& ids) {
+  std::string list;
+  for (size_t i = 0; i < ids.size() && i < 12; ++i)
+    list += (i ? ", " : "") + edge_id_text(ids[i].id) + " (not on " + piece_name(ids[i].piece) + ")";
+  if (ids.size() > 12) list += ", ...";
+  return std::to_string(ids.size()) + " edge id(s) have no room clear of other ids on one side and are printed on " +
+         "the other side only (" + list + "), as each page's footer says: there the edge is the one the " +
+         "partner's tab or shape fits";
+}
+
 }  // namespace
 
 void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vector<PolygonGrid>& grids,
@@ -515,11 +548,28 @@ void Layouter::place_edge_labels(double s, const TabPlan& tab_of, const std::vec
   CrowdedIds kinds;
   const IdContext ctx{*net_, glued_, topo_, tab_of, s, cap_height_mm(opt_.min_font), sheets_, kinds};
   std::vector<int> crowded(np, 0);
+  std::vector<PieceIds> pieces;
+  pieces.reserve(np);
+  std::vector<char> unplaced(2 * glued_.glued.size(), 0);
   for (int p = 0; p < np; ++p) {
-    crowded[p] = PieceIds(ctx, p, drafts[p], grids[p], tab_grids[p]).place_all();
+    crowded[p] = pieces.emplace_back(ctx, p, drafts[p], grids[p], tab_grids[p]).place_all();
+    for (const IdSlot& slot : pieces.back().unplaced()) unplaced[2 * slot.glued + slot.side] = 1;
+  }
+  sheets_.ids_one_sided.clear();
+  for (int p = 0; p < np; ++p) {
+    crowded[p] += pieces[p].settle_unplaced(unplaced, sheets_.ids_one_sided);
     sheets_.ids_crowded += crowded[p];
   }
+  std::ranges::sort(sheets_.ids_one_sided, {}, &OneSidedId::id);
   if (sheets_.ids_crowded > 0) sheets_.warnings.push_back(crowded_warning(crowded, kinds, sheets_.ids_crowded, opt_.min_font));
+  if (!sheets_.ids_one_sided.empty()) sheets_.warnings.push_back(one_sided_warning(sheets_.ids_one_sided));
+}
+
+std::string Layouter::one_sided_note(int page) const {
+  std::string ids;
+  for (const OneSidedId& o : sheets_.ids_one_sided)
+    if (std::ranges::count(sheets_.pieces[o.piece].pages, page)) ids += (ids.empty() ? "" : ", ") + edge_id_text(o.id);
+  return ids.empty() ? "" : "; edge id(s) " + ids + " printed on one piece only, no room on the other";
 }
 
 }  // namespace flowfold::layout_detail

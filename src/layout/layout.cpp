@@ -385,6 +385,7 @@ Sheets Layouter::run() {
       if (t->i > 0) text += ", join to the right of page " + std::to_string(p);  // the tile before is on page p
       else if (t->j > 0) text += ", join below page " + std::to_string(p + 1 - t->nx);
     }
+    text += one_sided_note(p);
     const double cap = 2.2;
     const double w = estimate_text_width(text, cap);
     page.labels.push_back({text, Vec2(0.5 * (printable_.x0 + printable_.x1), printable_.y1 - kFooter / 2), 0, cap,

@@ -110,6 +110,8 @@ class Layouter {
                          std::vector<PolygonGrid>& tab_grids, std::vector<Draft>& drafts);
   Draft orient(const Draft& d) const;
   void title_block(Page& page, double scale_mm, int num_pieces, double top) const;
+  /// For page `page`'s footer: the edge ids left off its pieces (printed on their partners only), or "".
+  std::string one_sided_note(int page) const;
   int move_title_off_empty_first_page(double& top);
   int note_lines() const {
     return static_cast<int>(opt_.notes.size() + opt_.notes_at_scale.size()) + (opt_.approximation_deviation > 0);

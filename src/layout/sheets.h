@@ -95,6 +95,13 @@ struct PlacedPiece {
   double width = 0, height = 0;      ///< its bounding box on the page (tabs included), mm
 };
 
+/// An edge id printed on its partner's side only: `piece` (an index into Sheets::pieces) has no room for it clear
+/// of other ids; its page's footer says so.
+struct OneSidedId {
+  int id = 0;  ///< 1-based, as edge_id_text prints it
+  int piece = 0;
+};
+
 struct Sheets {
   std::vector<Page> pages;
   std::vector<PlacedPiece> pieces;
@@ -114,6 +121,7 @@ struct Sheets {
   int ids_on_tabs = 0, ids_in_faces = 0;  ///< edge ids placed at or above the floor, on a tab / in a face
   int ids_outside = 0;               ///< edge ids at the floor just outside their cut, with a leader
   int ids_crowded = 0;               ///< edge ids with no room at the floor: printed at it, over other ink
+  std::vector<OneSidedId> ids_one_sided;  ///< ids left off one side (no room there clear of other ids), by id
   std::vector<std::string> warnings; ///< for the CLI to print (library code never prints)
 };
 
