@@ -10,7 +10,7 @@ For each real model: wall seconds (median of RUNS, default 3), faces unfolded (a
 pages, the median printed edge, the median and smallest edge-id font size read back from the PDF (qpdf's
 uncompressed form: the text matrices of digit-only text runs, as tests/cli/test_labels_tabs.cpp does), tab
 coverage (glued edges with a tab, from the run's own warning), and edge ids printed over lines (what they are over
-when the run says: fold lines only, cut lines, other ids). Markdown table
+when the run says: fold lines only, cut lines, other ids; and how many are printed on one side only). Markdown table
 on stdout.
 """
 import math
@@ -102,6 +102,9 @@ def main():
             crowded = grab(r"([0-9]+) edge id\(s\) have no room", "0")
             kinds = re.search(r"\(([0-9]+) over folds only, ([0-9]+) over cuts, ([0-9]+) over other ids\)", err)
             over = f" ({kinds.group(1)} folds only, {kinds.group(2)} cuts, {kinds.group(3)} ids)" if kinds else ""
+            one_sided = grab(r"([0-9]+) edge id\(s\) have no room clear of other ids on one side", "0")
+            if one_sided != "0":
+                over += f", {one_sided} on one side only"
             sizes = id_sizes(pdf) if os.path.exists(pdf) else []
             ids = f"{statistics.median(sizes):.1f} / {min(sizes):.1f}" if sizes else "-"
             name = os.path.basename(rel)
