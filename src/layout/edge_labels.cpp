@@ -414,12 +414,17 @@ class PieceIds {
     return ink_free({p - side, p + side, q + side, q - side}, over_tabs || spot.leader_over_tabs);
   }
 
+  /// The id's box at `spot`.
+  Box spot_box(const OutsideId& id, const OutsideSpot& spot) const {
+    const auto [from, n_off] = leader_start(id, spot);
+    return id_box(from, Vec2(n_off.y(), -n_off.x()), n_off, spot.gap, spot.across, id.w, ctx_.floor_h);
+  }
+
   /// The id at `spot` if it and its leader keep 0.25 mm off the piece's ink.
   bool place_outside(const OutsideId& id, const OutsideSpot& spot, bool over_tabs) {
     const double w = id.w;
     const auto [from, n_off] = leader_start(id, spot);
-    const Vec2 u_off(-n_off.y(), n_off.x());
-    const Box box = id_box(from, -u_off, n_off, spot.gap, spot.across, w, ctx_.floor_h);
+    const Box box = spot_box(id, spot);
     const std::vector<Vec2> room = polygon(grown(box, 0.25));
     if (!ink_free(room, over_tabs)) return false;
     if (spot.gap > 0.5) {
@@ -433,11 +438,26 @@ class PieceIds {
     return true;
   }
 
+  /// The convex hull of the piece's ink so far (faces, tabs, the ids outside): far out ids stay in it, so the
+  /// piece's box in any turn, and with it the scale that fits the pieces on a page, stays as it was.
+  std::vector<Vec2> ink_hull() const {
+    std::vector<Vec2> pts(draft_.extra_ink);
+    for (const auto& f : draft_.faces) pts.insert(pts.end(), f.begin(), f.end());
+    for (const Tab& t : draft_.tabs) pts.insert(pts.end(), t.polygon.begin(), t.polygon.end());
+    return convex_hull(std::move(pts));
+  }
+
+  /// The id's box at `spot`, with its 0.25 mm of room, inside the hull (its leader then is too).
+  bool inside_hull(const OutsideId& id, const OutsideSpot& spot) const {
+    return hull_.size() >= 3 && box_inside(grown(spot_box(id, spot), 0.25), hull_, 0);
+  }
+
   /// Far out (kFarGaps), clear of the piece, its tabs and every id, the leader allowed across the piece's
   /// tabs: nearest first, a direction whose leader meets a face or an id given up for the longer ones too.
   bool far_out(const IdSlot& slot) {
     const SideLine e = side_line(slot);
     if (!(e.len > 0)) return false;
+    if (hull_.empty()) hull_ = ink_hull();
     const OutsideId id = outside_id(slot, e);
     constexpr size_t kTs = std::size(kAlong);
     std::vector<char> blocked(kTs * (2 * kFarTurns + 1), 0);
@@ -448,7 +468,8 @@ class PieceIds {
           char& dead = blocked[step * kTs + i];
           if (dead || (dead = !leader_free(id, {false, gap, turn, kAlong[i], true}, false))) continue;
           for (bool across : {false, true})
-            if (place_outside(id, {across, gap, turn, kAlong[i], true}, false)) return true;
+            if (inside_hull(id, {across, gap, turn, kAlong[i], true}) && place_outside(id, {across, gap, turn, kAlong[i], true}, false))
+              return true;
         }
       }
     return false;
@@ -512,6 +533,7 @@ class PieceIds {
   PolygonGrid& tabs_;
   PolygonGrid lines_, cut_lines_, labels_;
   std::vector<IdSlot> unplaced_;
+  std::vector<Vec2> hull_;  // ink_hull, once the first id goes far out
 };
 
 /// The warning for ids printed over lines: how many, at what size, over what, on which pieces (the first 12).
