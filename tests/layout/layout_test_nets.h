@@ -2,6 +2,7 @@
 // Nets and independent checks shared by the layout and render tests.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "layout/sheets.h"
@@ -31,6 +32,19 @@ inline Mesh make_l_prism() {
     m.add_face(i, j, 6 + j);
     m.add_face(i, 6 + j, 6 + i);
   }
+  return m;
+}
+
+/// A fan of `n` triangles around vertex 0 at height `apex` over the unit circle (vertices 1..n; apex 0: a flat
+/// regular polygon of radius 1).
+inline Mesh make_fan(int n, double apex) {
+  Mesh m;
+  m.positions.push_back(Vec3(0, 0, apex));
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * std::numbers::pi * i / n;
+    m.positions.push_back(Vec3(std::cos(a), std::sin(a), 0));
+  }
+  for (int i = 0; i < n; ++i) m.add_face(0, 1 + i, 1 + (i + 1) % n);
   return m;
 }
 

@@ -15,20 +15,13 @@ using namespace flowfold::testing;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-/// A closed cone: `n` slivers around the apex at height `apex` over a unit circle, the base a fan of `n`
-/// more around its centre. Unfolded, both are fans of slivers side by side, their short edges 2π/n long.
+/// A closed cone: make_fan's `n` slivers around the apex, closed by a flat fan of `n` more round the base's
+/// centre. Unfolded, both are fans of slivers side by side, their short edges 2π/n long.
 Mesh make_closed_cone(int n, double apex) {
-  Mesh m;
-  m.positions.push_back(Vec3(0, 0, apex));
+  Mesh m = make_fan(n, apex);
+  const int centre = m.num_vertices();
   m.positions.push_back(Vec3(0, 0, 0));
-  for (int i = 0; i < n; ++i) m.positions.push_back(Vec3(std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n), 0));
-  for (int i = 0; i < n; ++i) {
-    const int a = 2 + i, b = 2 + (i + 1) % n;
-    m.add_face(0, a, b);
-    m.add_face(1, b, a);
-  }
+  for (int i = 0; i < n; ++i) m.add_face(centre, 1 + (i + 1) % n, 1 + i);
   return m;
 }
 
@@ -75,9 +68,9 @@ int ids_over_ids(const Sheets& sheets) {
 
 TEST_CASE("a fan of 1.3 mm slivers: no edge id printed over another, none below the floor, each at least once") {
   // 80 slivers around the apex and 80 around the base centre, at 16 mm per unit: short edges of 1.26 mm,
-  // a third of a three-digit id's width at 6 pt; the net is a comb of slits. Measured (session 19) with only
-  // the far spots: 25 ids overlapping another (15 the layout reported over other ids); with ids left off a
-  // side that has no room where the partner's side shows them: 0, 15 ids on one side only.
+  // a third of a three-digit id's width at 6 pt; the net is a comb of slits. Measured (session 19) with the
+  // far spots but every id on both sides: 25 ids overlapping another, 62 over lines; with ids left off a side
+  // that has no room where the partner's side shows them: 0, 47 over lines, 15 ids on one side only.
   const Mesh cone = make_closed_cone(80, 4);
   LayoutOptions o;
   o.size_mode = SizeMode::Scale;

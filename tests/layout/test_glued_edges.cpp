@@ -13,17 +13,6 @@ using namespace flowfold::testing;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-/// A fan of `n` triangles around vertex 0 at height `apex` (0: a flat regular polygon of radius 1).
-Mesh make_fan(int n, double apex) {
-  Mesh m;
-  m.positions.push_back(Vec3(0, 0, apex));
-  for (int i = 0; i < n; ++i) m.positions.push_back(Vec3(std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n), 0));
-  for (int i = 0; i < n; ++i) m.add_face(0, 1 + i, 1 + (i + 1) % n);
-  return m;
-}
-
 /// Faces 0..n-1 in one chain: each hinges on the one before it.
 std::vector<int> chain_parents(int n) {
   std::vector<int> parent(n);
