@@ -114,7 +114,13 @@ void check_ids_and_tabs(const std::string& model_and_options, const std::filesys
   std::smatch m;
   REQUIRE(std::regex_search(text, m, std::regex("([0-9]+) glued edges")));
   const int glued = std::stoi(m[1]);
-  CHECK(static_cast<int>(sizes.size()) == 2 * glued);  // each id on both sides of its edge
+  // Each id on both sides of its edge, but those the run says it printed on one side only (no room on the
+  // other clear of other ids).
+  int one_sided = 0;
+  if (std::regex_search(r.out, m, std::regex("([0-9]+) edge id\\(s\\) have no room clear of other ids on one side")))
+    one_sided = std::stoi(m[1]);
+  CHECK(one_sided * 25 <= glued);  // a few slits and notches: 3 of Wuson's 113 at the defaults
+  CHECK(static_cast<int>(sizes.size()) == 2 * glued - one_sided);
   REQUIRE(run_flowfold(args + "'" + svg + "'").code == 0);
   int tabs = 0;
   for (int page = 1;; ++page) {
