@@ -500,14 +500,15 @@ class PieceIds {
   /// The ids that found no room clear of other ids, waiting for their partners' to be known.
   const std::vector<IdSlot>& unplaced() const { return unplaced_; }
 
-  /// Each id with no room clear of other ids is left off where its partner's side shows it clear of them
-  /// (`unplaced[2 × glued + side]`: that side found none either), its edge number added to `one_sided`; else
-  /// printed over the other ids. Returns how many are.
-  int settle_unplaced(const std::vector<char>& unplaced, std::vector<OneSidedId>& one_sided) {
+  /// Each id with no room clear of other ids is left off where its partner's side shows it (clear of other
+  /// ids, or already printed over them: one clash, not two), its edge number added to `one_sided`; else it is
+  /// printed over the other ids. `unplaced[2 × glued + side]`: 1 that side waits, 2 it is printed over ids.
+  /// Returns how many are printed over ids.
+  int settle_unplaced(std::vector<char>& unplaced, std::vector<OneSidedId>& one_sided) {
     int over = 0;
     for (const IdSlot& slot : unplaced_)
-      if (!unplaced[2 * slot.glued + 1 - slot.side]) one_sided.push_back({slot.glued + 1, index_});
-      else print_over_ids(slot), ++over;
+      if (unplaced[2 * slot.glued + 1 - slot.side] != 1) one_sided.push_back({slot.glued + 1, index_});
+      else print_over_ids(slot), ++over, unplaced[2 * slot.glued + slot.side] = 2;
     return over;
   }
 
