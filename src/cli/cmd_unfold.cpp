@@ -512,12 +512,17 @@ int edges_printed_under(const Mesh& mesh, double scale, double mm) {
   return n;
 }
 
-// The scale `r` is printed at: fitted to the page (`enlargeable`) and short of --min-edge, it is printed
-// larger after (enlarge_to_min_edge).
+// How many times larger enlarge_to_min_edge prints a fitted round whose median printed edge is `printed`: 1
+// when it reaches --min-edge as the summary counts it ("printed 1.0 x larger" would say nothing), else what
+// reaches it, kMaxEnlarge at most.
+double enlarge_factor(double printed, double min_edge) {
+  if (!(printed > 0) || reaches_min_edge(printed, min_edge)) return 1.0;
+  return std::min(kMaxEnlarge, min_edge / printed);
+}
+
+// The scale `r` is printed at: fitted to the page (`enlargeable`), enlarged after (enlarge_to_min_edge).
 double printed_scale(const Run& r, double min_edge, bool enlargeable) {
-  const double printed = printed_edge(r);
-  if (!enlargeable || !(printed > 0) || printed >= min_edge) return r.sheets.scale;
-  return r.sheets.scale * std::min(kMaxEnlarge, min_edge / printed);
+  return enlargeable ? r.sheets.scale * enlarge_factor(printed_edge(r), min_edge) : r.sheets.scale;
 }
 
 // `enlargeable`: fitted to the page, where a net that fits at a smaller scale is printed larger after
@@ -540,11 +545,10 @@ bool better_round(const Run& candidate, const Run& run, const Mesh& source, doub
 // of 88). It is laid out larger instead, at the scale that reaches --min-edge (kMaxEnlarge at most), over more
 // pages with its large pieces split. The plan the sheets were laid out by comes back.
 SheetPlan enlarge_to_min_edge(Run& run, const SheetPlan& plan, const LayoutCliOptions& layout, double min_edge) {
-  const double printed = printed_edge(run);
-  // Reached as the summary counts it: "printed 1.0 x larger" would say nothing.
-  if (!(printed > 0) || reaches_min_edge(printed, min_edge) || run.sheets.scale <= 0) return plan;
+  const double factor = enlarge_factor(printed_edge(run), min_edge);
+  if (factor == 1.0 || run.sheets.scale <= 0) return plan;
   SheetPlan larger = plan;
-  run.enlarged = std::min(kMaxEnlarge, min_edge / printed);
+  run.enlarged = factor;
   larger.layout.size_mode = SizeMode::Scale;
   larger.layout.size = run.sheets.scale * run.enlarged;
   lay_out(run, larger, layout, min_edge, Layout::Final);
