@@ -60,13 +60,15 @@ int parse_count(const std::string& text) {
 // are kept, and if even those stop it (a scan's creases and ridges: the Stanford dragon stayed at 1 426 faces
 // for a target of 280), none: UV seams, materials and boundaries stay. `angle` comes back as the one that
 // served, so the corrections that follow start there (each try decimates the whole mesh again).
-Mesh decimated(const Mesh& mesh, int target, double& angle, double short_edge_fraction = 0) {
+Mesh decimated(const Mesh& mesh, int target, double& angle, double short_edge_fraction = 0,
+               double short_edge_max_length = 0) {
   DecimateOptions d;
   d.target_faces = target;
   d.keep_features = true;
   d.max_aspect = kMaxAspect;
   d.best_effort = true;
   d.short_edge_fraction = short_edge_fraction;
+  d.short_edge_max_length = short_edge_max_length;
   d.feature_angle = angle;
   Mesh out = decimate_mesh(mesh, d);
   for (double wider : {75.0, 180.0}) {
@@ -100,9 +102,7 @@ Mesh decimated_for_paper(const Mesh& source, int target, double& angle, bool thi
   report.tunnels_cut += cut_small_handles(out, kTunnelLoop * median_edge_length(out));
   ValidateOptions repair;
   validate_mesh(out, repair);
-  const double median = median_edge_length(out);
-  const double fraction = scale > 0 && median > 0 ? std::min(kShortEdge, kNoTabEdge / (scale * median)) : kShortEdge;
-  return decimated(out, target, angle, fraction);
+  return decimated(out, target, angle, kShortEdge, scale > 0 ? kNoTabEdge / scale : 0.0);
 }
 
 // A part decimated with the rest keeps the faces its shape's error asks for, not those its size on paper

@@ -249,7 +249,8 @@ double median_edge_length(const OMesh& om) {
 
 // Every edge shorter than the option's fraction of the median collapsed where ModShortEdgeT allows.
 void collapse_short_edges(OMesh& om, const DecimateOptions& options, OpenMesh::FPropHandleT<FaceCorners> uv) {
-  const double limit = options.short_edge_fraction * median_edge_length(om);
+  double limit = options.short_edge_fraction * median_edge_length(om);
+  if (options.short_edge_max_length > 0) limit = std::min(limit, options.short_edge_max_length);
   if (!(limit > 0)) return;
   OpenMesh::Decimater::DecimaterT<OMesh> decimater(om);
   ModShortEdgeT<OMesh>::Handle short_edges;

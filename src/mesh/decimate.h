@@ -29,6 +29,8 @@ struct DecimateOptions {
   /// crumpled knots thin out; also on a mesh already at or below the target. The face count may end below the
   /// target. 0: quadric collapses only.
   double short_edge_fraction = 0;
+  /// When > 0, that pass collapses no edge of this length or longer either (model units).
+  double short_edge_max_length = 0;
   /// Return what was reached when the target cannot be met, instead of throwing.
   bool best_effort = false;
 };
