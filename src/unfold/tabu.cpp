@@ -134,9 +134,8 @@ class Solver {
         result.stalled = true;
         break;
       }
-      const auto now = opt_.progress ? Clock::now() : next_report;
-      if (opt_.progress && now >= next_report) {
-        next_report = now + std::chrono::milliseconds(250);
+      if (opt_.progress && Clock::now() >= next_report) {  // the wall clock only paces the progress line
+        next_report = Clock::now() + std::chrono::milliseconds(250);
         const double frac = opt_.time_limit > 0 ? spent / opt_.time_limit
                             : opt_.max_iterations > 0 ? static_cast<double>(iterations) / opt_.max_iterations
                                                       : -1.0;
